@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.25)
+project(pbrcheck VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PBRCHECK_LONG_TESTS "Register the long sweeps (ctest -L long)" ON)
+
+# --- Dependencies: Debian packages, found the standard way (setup.sh installs them) ---------
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+find_package(glm CONFIG REQUIRED)
+find_package(Boost REQUIRED)  # Boost.Math quadrature, header-only
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
+find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)  # libpcg-cpp-dev, header-only
+
+# The project's own code builds without warnings.
+set(PBRCHECK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
+
+# --- Version and commit, refreshed on every build -----------------------------------------
+set(PBRCHECK_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/reports/version.h)
+add_custom_target(pbrcheck_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${PBRCHECK_VERSION_HEADER}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${PBRCHECK_VERSION_HEADER}
+  COMMENT "pbrcheck version header")
+
+# --- Libraries --------------------------------------------------------------------------------
+function(pbrcheck_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+  target_compile_options(${name} PRIVATE ${PBRCHECK_WARNINGS})
+endfunction()
+
+# reference/: the double-precision twin of the GLSL, header templates over the scalar type.
+pbrcheck_library(pbrcheck_reference reference/brdf_model.cpp)
+target_link_libraries(pbrcheck_reference PUBLIC glm::glm)
+
+# io/: errors, files written atomically, strict JSON.
+pbrcheck_library(pbrcheck_io io/files.cpp io/json_reader.cpp)
+target_link_libraries(pbrcheck_io PUBLIC nlohmann_json::nlohmann_json)
+
+# gpu/: headless OpenGL 4.5 through EGL, shaders with #include.
+pbrcheck_library(pbrcheck_gpu gpu/context.cpp gpu/shader_source.cpp gpu/program.cpp
+                 gpu/shader_library.cpp)
+target_link_libraries(pbrcheck_gpu PUBLIC PkgConfig::EPOXY pbrcheck_io)
+target_compile_definitions(pbrcheck_gpu PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# check/: sweeps, the GPU kernels' drivers, error statistics, mutants.
+pbrcheck_library(pbrcheck_check check/sweep.cpp check/term_stats.cpp check/brdf_check.cpp
+                 check/mutation.cpp)
+target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
+target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io TBB::tbb)
+
+# reports/: results as JSON and tables.
+pbrcheck_library(pbrcheck_reports reports/validate_report.cpp)
+add_dependencies(pbrcheck_reports pbrcheck_version)
+target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
+
+# cli/: the pbrcheck command.
+add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
+               cli/devices_command.cpp)
+target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
+target_link_libraries(pbrcheck PRIVATE pbrcheck_reports CLI11::CLI11)
+
+# --- Tests and benchmarks ------------------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

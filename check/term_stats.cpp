@@ -1,0 +1,98 @@
+#include "check/term_stats.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace pbrcheck::check {
+
+int64_t ulpDistance(float a, float b) {
+  auto ordered = [](float f) {
+    const int32_t i = std::bit_cast<int32_t>(f);
+    return i < 0 ? static_cast<int64_t>(INT32_MIN) - i : static_cast<int64_t>(i);
+  };
+  return std::abs(ordered(a) - ordered(b));
+}
+
+TermAccumulator::TermAccumulator(std::string term, std::vector<std::string> components) {
+  s_.term = std::move(term);
+  s_.components = std::move(components);
+}
+
+namespace {
+
+bool sameNonFinite(double gpu, double ref) {
+  if (std::isnan(ref)) return std::isnan(gpu);
+  return gpu == ref;  // same-signed infinity
+}
+
+void keepWorse(WorstValue& mine, const WorstValue& other, bool by_ratio) {
+  const double a = by_ratio ? mine.ratio : mine.relative;
+  const double b = by_ratio ? other.ratio : other.relative;
+  if (mine.sample < 0 || b > a) mine = other;
+}
+
+}  // namespace
+
+void TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {
+  const double gpu = gpu_f;
+  ++s_.values;
+  if (std::isnan(gpu)) ++s_.gpu_nan;
+  if (std::isinf(gpu)) ++s_.gpu_inf;
+  if (std::isnan(r.value)) ++s_.ref_nan;
+  if (std::isinf(r.value)) ++s_.ref_inf;
+  if (!std::isfinite(r.bound)) ++s_.unbounded;
+
+  WorstValue w{sample, component, gpu, r.value, r.bound, 0.0, 0.0};
+  if (!std::isfinite(r.value) || !std::isfinite(gpu)) {
+    const bool agree = !std::isfinite(r.value) && sameNonFinite(gpu, r.value);
+    w.ratio = agree ? 0.0 : INFINITY;
+    w.relative = agree ? 0.0 : INFINITY;
+  } else {
+    const double err = std::abs(gpu - r.value);
+    const double allowed = kBoundSafetyFactor * r.bound + ref::kFltMin;
+    w.ratio = err / allowed;
+    w.relative = err / std::max(std::abs(r.value), kRelativeErrorFloor);
+    s_.max_absolute = std::max(s_.max_absolute, err);
+    if (std::abs(r.value) >= kRelativeErrorFloor && std::abs(r.value) < 3.4e38)
+      s_.max_ulp = std::max(s_.max_ulp, ulpDistance(gpu_f, static_cast<float>(r.value)));
+  }
+  if (w.ratio > 1.0) ++s_.failures;
+  s_.max_relative = std::max(s_.max_relative, w.relative);
+  s_.max_bound_ratio = std::max(s_.max_bound_ratio, w.ratio);
+  relative_.push_back(static_cast<float>(std::min(w.relative, 3.0e38)));
+  keepWorse(s_.worst, w, true);
+  keepWorse(s_.worst_relative, w, false);
+}
+
+void TermAccumulator::merge(const TermAccumulator& o) {
+  samples_ += o.samples_;
+  s_.values += o.s_.values;
+  s_.max_relative = std::max(s_.max_relative, o.s_.max_relative);
+  s_.max_absolute = std::max(s_.max_absolute, o.s_.max_absolute);
+  s_.max_ulp = std::max(s_.max_ulp, o.s_.max_ulp);
+  s_.gpu_nan += o.s_.gpu_nan;
+  s_.gpu_inf += o.s_.gpu_inf;
+  s_.ref_nan += o.s_.ref_nan;
+  s_.ref_inf += o.s_.ref_inf;
+  s_.unbounded += o.s_.unbounded;
+  s_.failures += o.s_.failures;
+  s_.max_bound_ratio = std::max(s_.max_bound_ratio, o.s_.max_bound_ratio);
+  if (o.s_.worst.sample >= 0) keepWorse(s_.worst, o.s_.worst, true);
+  if (o.s_.worst_relative.sample >= 0) keepWorse(s_.worst_relative, o.s_.worst_relative, false);
+  relative_.insert(relative_.end(), o.relative_.begin(), o.relative_.end());
+}
+
+TermStats TermAccumulator::finish() const {
+  TermStats out = s_;
+  out.samples = samples_;
+  if (!relative_.empty()) {
+    std::vector<float> r = relative_;
+    const size_t k = std::min(r.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(r.size())));
+    std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(k), r.end());
+    out.p99_relative = r[k];
+  }
+  return out;
+}
+
+}  // namespace pbrcheck::check

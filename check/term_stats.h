@@ -1,0 +1,70 @@
+// Error statistics of one term of an equivalence check: GPU float results against the double
+// reference, each reference value carrying its fp32 error bound (reference/glsl_float.h).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "reference/glsl_float.h"
+
+namespace pbrcheck::check {
+
+// A GPU value passes when |gpu - ref| <= kBoundSafetyFactor * bound + FLT_MIN, where `bound` is
+// what GLSL 4.60 §4.7.1 lets an fp32 evaluation of the reference's own sequence of operations be
+// off by. The factor 2 allows for a compiler that contracts a*b + c into an fma or reorders a
+// product, which changes the rounding but not its size; the flush-to-zero of denormals is the
+// FLT_MIN. Nothing here is tuned to the GPU at hand.
+inline constexpr double kBoundSafetyFactor = 2.0;
+
+// Relative errors are |gpu - ref| / max(|ref|, kRelativeErrorFloor): values below the floor are
+// measured absolutely, and ULP distances are only counted above it.
+inline constexpr double kRelativeErrorFloor = 1e-6;
+
+struct WorstValue {
+  int64_t sample = -1;
+  int component = 0;
+  double gpu = 0.0, ref = 0.0, bound = 0.0;
+  double ratio = 0.0;  // |gpu - ref| / allowed
+  double relative = 0.0;
+};
+
+struct TermStats {
+  std::string term;
+  std::vector<std::string> components;
+  int64_t samples = 0;  // configurations
+  int64_t values = 0;   // configurations x components
+  double max_relative = 0.0;
+  double p99_relative = 0.0;
+  double max_absolute = 0.0;
+  int64_t max_ulp = 0;
+  int64_t gpu_nan = 0, gpu_inf = 0, ref_nan = 0, ref_inf = 0;
+  int64_t unbounded = 0;  // reference values whose fp32 bound is infinite (ill-posed there)
+  int64_t failures = 0;
+  double max_bound_ratio = 0.0;  // largest |gpu - ref| / allowed: below 1 passes
+  WorstValue worst;              // largest bound ratio
+  WorstValue worst_relative;     // largest relative error
+
+  bool pass() const { return failures == 0; }
+};
+
+// Collects comparisons of one term; partial accumulators merge in a fixed order, so parallel
+// evaluation gives the same statistics as serial.
+class TermAccumulator {
+ public:
+  TermAccumulator(std::string term, std::vector<std::string> components);
+  void add(int64_t sample, int component, float gpu, ref::GlslFloat ref);
+  void endSample() { ++samples_; }
+  void merge(const TermAccumulator& later);
+  TermStats finish() const;
+
+ private:
+  TermStats s_;
+  int64_t samples_ = 0;
+  std::vector<float> relative_;
+};
+
+// Distance in units in the last place between two finite floats (0 for a == b, 1 for neighbours).
+int64_t ulpDistance(float a, float b);
+
+}  // namespace pbrcheck::check

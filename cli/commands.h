@@ -1,0 +1,38 @@
+// The subcommands of pbrcheck: their options, and what they run.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+#include "reports/validate_report.h"
+
+namespace pbrcheck::cli {
+
+struct GpuOptions {
+  std::optional<int> device;  // --gpu-device N
+};
+void addGpuOptions(CLI::App& sub, GpuOptions& gpu);
+
+struct ValidateOptions {
+  GpuOptions gpu;
+  std::string sweep_file;
+  std::optional<int64_t> count;
+  std::string json_file;
+  std::string brdf_file;
+  bool mutants = false;
+  std::string mutants_file;
+  bool print_sweep = false;
+  std::string geometry, diffuse;
+  std::optional<double> min_roughness, min_NoV;
+  bool quiet = false;
+};
+void addValidateCommand(CLI::App& app, ValidateOptions& options);
+int runValidate(const ValidateOptions& options);
+
+struct DevicesOptions {};
+void addDevicesCommand(CLI::App& app, DevicesOptions& options);
+int runDevices(const DevicesOptions& options);
+
+}  // namespace pbrcheck::cli

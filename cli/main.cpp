@@ -1,0 +1,52 @@
+// pbrcheck: validation and benchmarks of a PBR shader against a double-precision reference.
+// Exit codes, the same for every subcommand: 0 every check passes, 1 a check fails,
+// 2 a usage or input error (a bad file, a bad option, no EGL or OpenGL 4.5).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "io/error.h"
+
+int main(int argc, char** argv) {
+  using namespace pbrcheck;
+  CLI::App app{"pbrcheck: cross-checks a PBR shader on the GPU against a double-precision "
+               "reference, and proves the check catches seeded shader bugs."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", reports::pbrcheckVersion());
+
+  cli::ValidateOptions validate;
+  cli::addValidateCommand(app, validate);
+  cli::DevicesOptions devices;
+  cli::addDevicesCommand(app, devices);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "pbrcheck: %s\n", e.what());
+    std::fprintf(stderr, "Run with --help for usage.\n");
+    return kExitInputError;
+  }
+
+  try {
+    for (CLI::App* sub : app.get_subcommands()) {
+      if (sub->get_name() == "validate") return cli::runValidate(validate);
+      if (sub->get_name() == "devices") return cli::runDevices(devices);
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "pbrcheck: %s\n", e.what());
+    return kExitInputError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pbrcheck: internal error: %s\n", e.what());
+    return kExitInputError;
+  }
+  return kExitInputError;
+}

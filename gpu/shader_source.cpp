@@ -1,0 +1,170 @@
+#include "gpu/shader_source.h"
+
+#include <regex>
+#include <sstream>
+
+#include "io/error.h"
+#include "io/files.h"
+
+namespace pbrcheck::gpu {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kMaxIncludeDepth = 32;
+
+struct Unit {
+  std::string name;  // display name
+  std::string text;
+  fs::path directory;
+  std::string identity;  // for cycle detection: canonical path or override key
+};
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::istringstream in(text);
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+// Updates block-comment state across `line`; returns whether the line starts outside a comment.
+bool scanComments(const std::string& line, bool& in_block) {
+  const bool started_outside = !in_block;
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    if (in_block) {
+      if (line[i] == '*' && line[i + 1] == '/') in_block = false, ++i;
+    } else if (line[i] == '/' && line[i + 1] == '/') {
+      break;
+    } else if (line[i] == '/' && line[i + 1] == '*') {
+      in_block = true, ++i;
+    }
+  }
+  return started_outside;
+}
+
+class Assembler {
+ public:
+  explicit Assembler(const IncludeOptions& options) : options_(options) {}
+
+  ShaderSource run(const Unit& top) {
+    add(top, 0, /*is_top=*/true);
+    ShaderSource s;
+    s.text = out_.str();
+    s.files = files_;
+    return s;
+  }
+
+ private:
+  void add(const Unit& unit, int depth, bool is_top) {
+    for (const auto& open : stack_)
+      if (open == unit.identity)
+        throw InputError(unit.name + ": include cycle (the file includes itself through " +
+                         std::to_string(stack_.size()) + " level(s))");
+    if (depth > kMaxIncludeDepth)
+      throw InputError(unit.name + ": includes nested deeper than " +
+                       std::to_string(kMaxIncludeDepth) + " levels");
+    stack_.push_back(unit.identity);
+    const int id = static_cast<int>(files_.size());
+    files_.push_back(unit.name);
+    if (!is_top) out_ << "#line 1 " << id << "\n";
+
+    static const std::regex include_re(R"(^\s*#\s*include\s*(["<])([^">]+)[">]\s*(//.*)?$)");
+    static const std::regex version_re(R"(^\s*#\s*version\b)");
+    const auto lines = splitLines(unit.text);
+    bool in_block = false;
+    bool seen_code = false;
+    for (size_t i = 0; i < lines.size(); ++i) {
+      const std::string& line = lines[i];
+      const int line_no = static_cast<int>(i) + 1;
+      const bool directive_ok = scanComments(line, in_block);
+      std::smatch m;
+      if (directive_ok && std::regex_search(line, version_re)) {
+        if (!is_top || seen_code)
+          throw InputError(unit.name + ":" + std::to_string(line_no) +
+                           ": #version must be the first line of the top-level shader" +
+                           (is_top ? "" : ", not of an included file"));
+        out_ << line << "\n";
+        seen_code = true;
+        continue;
+      }
+      if (directive_ok && std::regex_match(line, m, include_re)) {
+        add(resolve(m[2].str(), m[1].str() == "<", unit, line_no), depth + 1, false);
+        out_ << "#line " << (line_no + 1) << " " << id << "\n";
+        seen_code = true;
+        continue;
+      }
+      const auto first = line.find_first_not_of(" \t");
+      if (first != std::string::npos && line.compare(first, 2, "//") != 0) seen_code = true;
+      out_ << line << "\n";
+    }
+    stack_.pop_back();
+  }
+
+  Unit resolve(const std::string& name, bool system, const Unit& from, int line_no) {
+    if (auto it = options_.overrides.find(name); it != options_.overrides.end())
+      return Unit{it->second.display_name, it->second.text, it->second.directory, "override:" + name};
+    std::vector<fs::path> candidates;
+    if (!system && !from.directory.empty()) candidates.push_back(from.directory / name);
+    for (const auto& dir : options_.include_dirs) candidates.push_back(dir / name);
+    std::error_code ec;
+    for (const auto& c : candidates) {
+      if (fs::is_regular_file(c, ec)) {
+        const fs::path p = c.lexically_normal();
+        return Unit{p.string(), readTextFile(p), fs::absolute(p).parent_path(),
+                    fs::weakly_canonical(p, ec).string()};
+      }
+    }
+    std::string looked;
+    for (const auto& c : candidates) looked += (looked.empty() ? "" : ", ") + c.parent_path().string();
+    throw InputError(from.name + ":" + std::to_string(line_no) + ": cannot find include \"" +
+                     name + "\" (looked in: " + (looked.empty() ? "nowhere" : looked) + ")");
+  }
+
+  const IncludeOptions& options_;
+  std::ostringstream out_;
+  std::vector<std::string> files_;
+  std::vector<std::string> stack_;
+};
+
+}  // namespace
+
+ShaderSource loadShaderSource(const fs::path& file, const IncludeOptions& options) {
+  const fs::path p = file.lexically_normal();
+  std::error_code ec;
+  return Assembler(options).run(Unit{p.string(), readTextFile(p), fs::absolute(p).parent_path(),
+                                     fs::weakly_canonical(p, ec).string()});
+}
+
+ShaderSource loadShaderSourceText(const std::string& display_name, const std::string& text,
+                                  const fs::path& directory, const IncludeOptions& options) {
+  return Assembler(options).run(Unit{display_name, text, directory, "text:" + display_name});
+}
+
+std::string mapCompilerLog(const std::string& log, const std::vector<std::string>& files) {
+  // Mesa "0:12(5): ", NVIDIA "0(12) : ", AMD/others "ERROR: 0:12: ".
+  static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\):\s*)");
+  static const std::regex nvidia(R"(^(\d+)\((\d+)\)\s*:\s*)");
+  static const std::regex amd(R"(^(ERROR|WARNING):\s*(\d+):(\d+):\s*)");
+  auto fileName = [&](const std::string& n) {
+    const size_t i = std::stoul(n);
+    return i < files.size() ? files[i] : "source " + n;
+  };
+  std::ostringstream out;
+  for (const auto& line : splitLines(log)) {
+    std::smatch m;
+    if (std::regex_search(line, m, mesa))
+      out << fileName(m[1]) << ":" << m[2] << ":" << m[3] << ": " << m.suffix() << "\n";
+    else if (std::regex_search(line, m, nvidia))
+      out << fileName(m[1]) << ":" << m[2] << ": " << m.suffix() << "\n";
+    else if (std::regex_search(line, m, amd))
+      out << fileName(m[2]) << ":" << m[3] << ": " << m[1].str() << ": " << m.suffix() << "\n";
+    else if (!line.empty())
+      out << line << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace pbrcheck::gpu

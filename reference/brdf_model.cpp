@@ -1,0 +1,35 @@
+#include "reference/brdf_model.h"
+
+namespace pbrcheck::ref {
+
+std::string_view name(GeometryModel g) {
+  switch (g) {
+    case GeometryModel::kSmithSchlickDirect: return "smith-schlick-direct";
+    case GeometryModel::kSmithSchlickIbl: return "smith-schlick-ibl";
+    case GeometryModel::kSmithGgxHeightCorrelated: return "smith-ggx-height-correlated";
+  }
+  return "?";
+}
+
+std::string_view name(DiffuseModel d) {
+  switch (d) {
+    case DiffuseModel::kLambert: return "lambert";
+    case DiffuseModel::kLambertFresnelWeighted: return "lambert-fresnel-weighted";
+  }
+  return "?";
+}
+
+std::optional<GeometryModel> parseGeometryModel(std::string_view s) {
+  for (auto g : {GeometryModel::kSmithSchlickDirect, GeometryModel::kSmithSchlickIbl,
+                 GeometryModel::kSmithGgxHeightCorrelated})
+    if (name(g) == s) return g;
+  return std::nullopt;
+}
+
+std::optional<DiffuseModel> parseDiffuseModel(std::string_view s) {
+  for (auto d : {DiffuseModel::kLambert, DiffuseModel::kLambertFresnelWeighted})
+    if (name(d) == s) return d;
+  return std::nullopt;
+}
+
+}  // namespace pbrcheck::ref

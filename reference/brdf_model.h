@@ -1,0 +1,46 @@
+// The BRDF model a shader claims to implement: which standard variant of each term, and the
+// numerical guards it applies. The shipped shader (brdf/brdf.glsl) is the default; a user's shader
+// is checked against the model it names (pbrcheck validate --geometry ..., --diffuse ...).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace pbrcheck::ref {
+
+enum class GeometryModel {
+  // Smith with the Schlick-GGX G1 = NoX / (NoX (1 - k) + k), k = (r + 1)^2 / 8: Karis 2013,
+  // "Real Shading in Unreal Engine 4", eq. 4 with the remap for analytic lights.
+  kSmithSchlickDirect,
+  // The same with k = r^2 / 2 = alpha / 2 (Karis 2013, for image-based lighting).
+  kSmithSchlickIbl,
+  // Height-correlated Smith GGX, G2 = 1 / (1 + Lambda(v) + Lambda(l)): Heitz 2014,
+  // "Understanding the Masking-Shadowing Function", eq. 99; Filament's V_SmithGGXCorrelated.
+  kSmithGgxHeightCorrelated,
+};
+
+enum class DiffuseModel {
+  kLambert,                // diffuse_color / pi
+  kLambertFresnelWeighted  // (1 - F) diffuse_color / pi (LearnOpenGL's kD = 1 - kS)
+};
+
+struct BrdfModel {
+  GeometryModel geometry = GeometryModel::kSmithSchlickDirect;
+  DiffuseModel diffuse = DiffuseModel::kLambert;
+  // D_GGX clamps perceptual roughness from below: a point light in a perfect mirror is a delta
+  // that has no pointwise value (0/0 at NoH = 1). Filament's MIN_PERCEPTUAL_ROUGHNESS for fp32.
+  double min_roughness = 0.045;
+  // NoV is clamped to [min_NoV, 1] (Filament's MIN_N_DOT_V), NoL, NoH and LoH to [0, 1].
+  double min_NoV = 1e-4;
+  // The specular denominator max(4 NoL NoV, min_denominator) keeps 0/0 out at NoL = 0, G = 0.
+  double min_denominator = 1e-20;
+  double dielectric_f0 = 0.04;
+};
+
+std::string_view name(GeometryModel g);
+std::string_view name(DiffuseModel d);
+std::optional<GeometryModel> parseGeometryModel(std::string_view s);
+std::optional<DiffuseModel> parseDiffuseModel(std::string_view s);
+
+}  // namespace pbrcheck::ref

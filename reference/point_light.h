@@ -1,0 +1,46 @@
+// A point light: twin of `PointLight`, `pointLightAttenuation` and `shadePointLight` in
+// brdf/brdf.glsl.
+#pragma once
+
+#include "reference/brdf_model.h"
+#include "reference/cook_torrance.h"
+#include "reference/glsl_math.h"
+#include "reference/material.h"
+#include "reference/scene_vectors.h"
+
+namespace pbrcheck::ref {
+
+template <class T>
+struct PointLight {
+  Vec3<T> position{T(0.0), T(0.0), T(0.0)};
+  Vec3<T> color{T(1.0), T(1.0), T(1.0)};
+  T intensity{1.0};  // radiant intensity (W/sr) along any direction
+  T range{10.0};     // reach: the attenuation is exactly 0 at and beyond this distance
+};
+
+// Inverse-square falloff with a smooth window that reaches 0 at `range`:
+//   A(d) = saturate(1 - (d / range)^4)^2 / max(d^2, 1e-4)
+// (Karis 2013 eq. 9; Filament's getSquareFalloffAttenuation / getDistanceAttenuation, whose
+// 1e-4 keeps the light finite at d -> 0.)
+template <class T>
+T pointLightAttenuation(T distance, T range) {
+  const T x = distance / range;
+  const T x2 = x * x;
+  const T window = clamp(T(1.0) - x2 * x2, T(0.0), T(1.0));
+  return window * window / max(distance * distance, T(1e-4));
+}
+
+// Radiance reflected towards V by the surface at P with normal N, lit by one point light.
+template <class T>
+Vec3<T> shadePointLight(const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& V,
+                        const MatProps<T>& mat, const PointLight<T>& light,
+                        const BrdfModel& model) {
+  const Vec3<T> toLight = light.position - P;
+  const T distance = length(toLight);
+  const Vec3<T> L = toLight / distance;
+  const SceneVectors<T> sv = computeSceneVectors(N, V, L, model);
+  const Vec3<T> lightIn = light.color * (light.intensity * pointLightAttenuation(distance, light.range));
+  return computeDirect(sv, mat, lightIn, model);
+}
+
+}  // namespace pbrcheck::ref

@@ -1,0 +1,35 @@
+// The shading frame of one point: twin of `SceneVectors` / `computeSceneVectors` in brdf/brdf.glsl.
+#pragma once
+
+#include "reference/brdf_model.h"
+#include "reference/glsl_math.h"
+
+namespace pbrcheck::ref {
+
+template <class T>
+struct SceneVectors {
+  Vec3<T> V, L, N, H, R;
+  T NoL, NoV, NoH, LoH;
+};
+
+// N, V, L are unit vectors (V towards the viewer, L towards the light). H is the half vector
+// (Walter et al. 2007 eq. 13); where V + L vanishes (L = -V) it falls back to N, and NoL is 0
+// there anyway. R is the mirror direction of V, used by image-based lighting.
+template <class T>
+SceneVectors<T> computeSceneVectors(const Vec3<T>& N, const Vec3<T>& V, const Vec3<T>& L,
+                                    const BrdfModel& model) {
+  SceneVectors<T> sv;
+  sv.N = N;
+  sv.V = V;
+  sv.L = L;
+  const Vec3<T> h = V + L;
+  sv.H = dot(h, h) > T(1e-12) ? normalize(h) : N;
+  sv.R = reflect(-V, N);
+  sv.NoL = clamp(dot(N, L), T(0.0), T(1.0));
+  sv.NoV = clamp(dot(N, V), T(model.min_NoV), T(1.0));
+  sv.NoH = clamp(dot(N, sv.H), T(0.0), T(1.0));
+  sv.LoH = clamp(dot(L, sv.H), T(0.0), T(1.0));
+  return sv;
+}
+
+}  // namespace pbrcheck::ref

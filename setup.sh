@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# pbrcheck set-up: installs the Debian packages that are missing, then configures and builds.
+#   ./setup.sh                 install what is missing, build into ./build (Release)
+#   BUILD_DIR=dir BUILD_TYPE=Debug ./setup.sh
+#   PBRCHECK_CMAKE_ARGS="-DPBRCHECK_LONG_TESTS=ON" ./setup.sh
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(
+  # toolchain
+  g++ cmake ninja-build pkg-config git
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # maths, images, JSON, command line
+  libglm-dev libboost-dev libopenimageio-dev openimageio-tools libopenexr-dev
+  nlohmann-json3-dev libcli11-dev libtbb-dev libtinygltf-dev libpcg-cpp-dev
+  # headless OpenGL: libepoxy loads GL and EGL; Mesa gives the surfaceless platform and llvmpipe
+  libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build_dir=${BUILD_DIR:-build}
+# shellcheck disable=SC2086
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" ${PBRCHECK_CMAKE_ARGS:-}
+cmake --build "$build_dir" --parallel "$(nproc)"
+echo "setup: built $build_dir/pbrcheck"

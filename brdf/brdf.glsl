@@ -7,8 +7,8 @@
 // points (see README, "Bring your own shader").
 //
 // Guards (BrdfModel in reference/brdf_model.h holds the same numbers):
-//   D_GGX clamps perceptual roughness to MIN_ROUGHNESS; NoV is clamped to [MIN_NOV, 1];
-//   NoL, NoH, LoH to [0, 1]; the specular denominator to at least MIN_SPECULAR_DENOMINATOR.
+//   D_GGX and G_Smith clamp perceptual roughness to MIN_ROUGHNESS; NoV is clamped to [MIN_NOV, 1];
+//   NoL, NoH, LoH to [0, 1]; denominators that vanish with their numerators to MIN_DENOMINATOR.
 
 #ifndef PBRCHECK_BRDF_GLSL
 #define PBRCHECK_BRDF_GLSL
@@ -16,7 +16,7 @@
 const float PI = 3.14159265358979;
 const float MIN_ROUGHNESS = 0.045;  // Filament's MIN_PERCEPTUAL_ROUGHNESS for fp32
 const float MIN_NOV = 1e-4;         // Filament's MIN_N_DOT_V
-const float MIN_SPECULAR_DENOMINATOR = 1e-20;
+const float MIN_DENOMINATOR = 1e-20;  // turns 0/0 into 0 where a numerator vanishes too
 const float DIELECTRIC_F0 = 0.04;
 
 struct SceneVectors {
@@ -82,15 +82,16 @@ float D_GGX(float NoH, float roughness) {
   return a2 / (PI * d * d);
 }
 
-// Schlick's G1 fitted to GGX (Karis 2013 eq. 4).
+// Schlick's G1 fitted to GGX (Karis 2013 eq. 4); 0/0 (NoX = k = 0) is 0.
 float G_SchlickGGX(float NoX, float k) {
-  return NoX / (NoX * (1.0 - k) + k);
+  return NoX / max(NoX * (1.0 - k) + k, MIN_DENOMINATOR);
 }
 
-// Smith G with the Schlick-GGX G1 and Karis's k = (r + 1)^2 / 8 for analytic lights.
+// Smith G with the Schlick-GGX G1 and Karis's k = (r + 1)^2 / 8 for analytic lights. Roughness
+// is clamped as in D_GGX: a lobe whose D is 0.045-rough must be masked as one.
 float G_Smith(float NoV, float NoL, float roughness) {
-  float r = roughness + 1.0;
-  float k = r * r / 8.0;
+  float r = max(roughness, MIN_ROUGHNESS);
+  float k = (r + 1.0) * (r + 1.0) / 8.0;
   return G_SchlickGGX(NoV, k) * G_SchlickGGX(NoL, k);
 }
 
@@ -107,7 +108,7 @@ vec3 specularBRDF(SceneVectors sv, MatProps mat) {
   float G = G_Smith(sv.NoV, sv.NoL, mat.roughness);
   vec3 F = F_Schlick(sv.LoH, f0);
   vec3 numerator = F * (D * G);
-  return numerator / max(4.0 * sv.NoL * sv.NoV, MIN_SPECULAR_DENOMINATOR);
+  return numerator / max(4.0 * sv.NoL * sv.NoV, MIN_DENOMINATOR);
 }
 
 // Lambert.

@@ -83,7 +83,7 @@ ref::PointLight<G> lightOf(const BrdfSample& s) {
 
 Vec3<G> v3(const glm::vec4& v) { return ref::fromFloat<G>(glm::vec3(v)); }
 
-enum Term { kVectors, kMaterial, kD, kG, kF, kSpecular, kDiffuse, kLight, kRadiance, kTermCount };
+enum Term { kVectors, kMaterial, kD, kG, kF, kSpecular, kDiffuse, kLight, kDirect, kRadiance };
 
 std::vector<TermAccumulator> makeAccumulators() {
   return {
@@ -96,7 +96,9 @@ std::vector<TermAccumulator> makeAccumulators() {
       TermAccumulator("F", {"F.r", "F.g", "F.b"}),
       TermAccumulator("specular", {"r", "g", "b"}),
       TermAccumulator("diffuse", {"r", "g", "b"}),
-      TermAccumulator("light", {"distance", "attenuation"}),
+      TermAccumulator("light", {"distance", "attenuation", "light_in.r", "light_in.g",
+                                "light_in.b"}),
+      TermAccumulator("direct", {"r", "g", "b"}),
       TermAccumulator("radiance", {"r", "g", "b"}),
   };
 }
@@ -108,8 +110,9 @@ void addVec(TermAccumulator& acc, int64_t i, int first, const glm::vec4& gpu, co
 }
 
 // Every term of sample i. Each term after the scene vectors is evaluated on the GPU's own float
-// inputs (its NoH for D, its f0 for F, ...), so that a term's error is its own arithmetic; the
-// end-to-end radiance starts from the raw sample.
+// inputs (its NoH for D, its f0 for F, its scene vectors and incident light for computeDirect),
+// so that a term's error is its own arithmetic; the end-to-end radiance starts from the raw
+// sample.
 void compareSample(int64_t i, const BrdfSample& s, const BrdfGpuResult& g,
                    const ref::BrdfModel& model, std::vector<TermAccumulator>& acc) {
   const Vec3<G> N = v3(s.N), V = v3(s.V), L = v3(s.L), P = v3(s.P);
@@ -141,15 +144,23 @@ void compareSample(int64_t i, const BrdfSample& s, const BrdfGpuResult& g,
   acc[kD].add(i, 0, g.D_G.x, ref::D_GGX(gsv.NoH, mat.roughness, model));
   acc[kG].add(i, 0, g.D_G.y, ref::G_Smith(gsv.NoV, gsv.NoL, mat.roughness, model));
   addVec(acc[kF], i, 0, g.F, ref::F_Schlick(gsv.LoH, v3(g.f0)));
-  addVec(acc[kSpecular], i, 0, g.specular, ref::specularBRDF(gsv, mat, model));
-  addVec(acc[kDiffuse], i, 0, g.diffuse, ref::diffuseBRDF(gsv, mat, model));
+  // The BRDF terms are compared on their domain, NoL > 0: below the horizon a shader may return
+  // anything for f (Filament's D V F form does not vanish there), since only f NoL = 0 is seen,
+  // and that the radiance row checks.
+  if (g.dots.x > 0.0f) {
+    addVec(acc[kSpecular], i, 0, g.specular, ref::specularBRDF(gsv, mat, model));
+    addVec(acc[kDiffuse], i, 0, g.diffuse, ref::diffuseBRDF(gsv, mat, model));
+  }
 
   const ref::PointLight<G> light = lightOf(s);
   acc[kLight].add(i, 0, g.light.x, ref::length(light.position - P));
   acc[kLight].add(i, 1, g.light.y, ref::pointLightAttenuation(G(g.light.x), light.range));
+  addVec(acc[kLight], i, 2, g.light_in, light.color * (light.intensity * G(g.light.y)));
+  // computeDirect on the GPU's own scene vectors and incident light: well-conditioned even where
+  // the end-to-end radiance is not (a light within float error of the horizon).
+  addVec(acc[kDirect], i, 0, g.direct, ref::computeDirect(gsv, mat, v3(g.light_in), model));
   addVec(acc[kRadiance], i, 0, g.radiance, ref::shadePointLight(P, N, V, mat, light, model));
 
-  for (auto& a : acc) a.endSample();
 }
 
 std::string fmt(double x) {

@@ -30,8 +30,10 @@ struct BrdfGpuResult {
   glm::vec4 specular;       // rgb specularBRDF(sv, mat)
   glm::vec4 diffuse;        // rgb diffuseBRDF(sv, mat)
   glm::vec4 light;          // x distance |light - P|, y pointLightAttenuation(distance, range)
+  glm::vec4 light_in;       // rgb color * (intensity * attenuation)
+  glm::vec4 direct;         // rgb computeDirect(sv, mat, light_in)
   glm::vec4 radiance;       // rgb shadePointLight(P, N, V, mat, light)
 };
-static_assert(sizeof(BrdfGpuResult) == 11 * 16);
+static_assert(sizeof(BrdfGpuResult) == 13 * 16);
 
 }  // namespace pbrcheck::check

@@ -36,6 +36,11 @@ void keepWorse(WorstValue& mine, const WorstValue& other, bool by_ratio) {
 
 void TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {
   const double gpu = gpu_f;
+  if (std::isnan(r.bound)) r.bound = INFINITY;  // no bound known: never a failure, counted below
+  if (sample != last_sample_) {
+    ++samples_;
+    last_sample_ = sample;
+  }
   ++s_.values;
   if (std::isnan(gpu)) ++s_.gpu_nan;
   if (std::isinf(gpu)) ++s_.gpu_inf;

@@ -54,13 +54,13 @@ class TermAccumulator {
  public:
   TermAccumulator(std::string term, std::vector<std::string> components);
   void add(int64_t sample, int component, float gpu, ref::GlslFloat ref);
-  void endSample() { ++samples_; }
   void merge(const TermAccumulator& later);
   TermStats finish() const;
 
  private:
   TermStats s_;
-  int64_t samples_ = 0;
+  int64_t samples_ = 0;  // distinct configurations added (they arrive in order)
+  int64_t last_sample_ = -1;
   std::vector<float> relative_;
 };
 

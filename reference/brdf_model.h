@@ -28,12 +28,14 @@ enum class DiffuseModel {
 struct BrdfModel {
   GeometryModel geometry = GeometryModel::kSmithSchlickDirect;
   DiffuseModel diffuse = DiffuseModel::kLambert;
-  // D_GGX clamps perceptual roughness from below: a point light in a perfect mirror is a delta
-  // that has no pointwise value (0/0 at NoH = 1). Filament's MIN_PERCEPTUAL_ROUGHNESS for fp32.
+  // D_GGX and G_Smith clamp perceptual roughness from below: a point light in a perfect mirror
+  // is a delta that has no pointwise value (0/0 at NoH = 1). Filament's
+  // MIN_PERCEPTUAL_ROUGHNESS for fp32.
   double min_roughness = 0.045;
   // NoV is clamped to [min_NoV, 1] (Filament's MIN_N_DOT_V), NoL, NoH and LoH to [0, 1].
   double min_NoV = 1e-4;
-  // The specular denominator max(4 NoL NoV, min_denominator) keeps 0/0 out at NoL = 0, G = 0.
+  // Denominators that vanish with their numerators (4 NoL NoV at NoL = 0, Schlick's G1 at
+  // NoX = k = 0) are clamped to at least this, which turns 0/0 into 0.
   double min_denominator = 1e-20;
   double dielectric_f0 = 0.04;
 };

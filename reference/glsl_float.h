@@ -71,9 +71,14 @@ inline GlslFloat operator+(GlslFloat a, GlslFloat b) {
 }
 inline GlslFloat operator-(GlslFloat a, GlslFloat b) { return a + (-b); }
 
+// x * e where a zero times an unbounded error is 0, not NaN: an exact 0 factor (bound 0, such as
+// a clamped NoL) keeps the product exactly 0 whatever the other factor's uncertainty.
+inline double scaleBound(double x, double e) { return (x == 0.0 || e == 0.0) ? 0.0 : x * e; }
+
 inline GlslFloat operator*(GlslFloat a, GlslFloat b) {
   const double v = a.value * b.value;
-  const double prop = std::abs(a.value) * b.bound + std::abs(b.value) * a.bound + a.bound * b.bound;
+  const double prop = scaleBound(std::abs(a.value), b.bound) +
+                      scaleBound(std::abs(b.value), a.bound) + scaleBound(a.bound, b.bound);
   return GlslFloat::withBound(v, prop + kUnitRoundoff * (std::abs(v) + prop) + kFltMin);
 }
 
@@ -81,7 +86,7 @@ inline GlslFloat operator/(GlslFloat a, GlslFloat b) {
   const double q = a.value / b.value;
   const double denom = std::abs(b.value) - b.bound;
   if (!(denom > 0.0)) return GlslFloat::withBound(q, INFINITY);  // divisor may be zero: no bound
-  const double prop = (a.bound + std::abs(q) * b.bound) / denom;
+  const double prop = (a.bound + scaleBound(std::abs(q), b.bound)) / denom;
   return GlslFloat::withBound(q, prop + ulps(2.5, std::abs(q) + prop));
 }
 
@@ -155,7 +160,8 @@ inline GlslFloat pow(GlslFloat x, GlslFloat y) {
     const double m = y.value * l;
     const double m_err = std::abs(y.value) * log_err + kUnitRoundoff * std::abs(m);
     // exp2 near m: relative error ln2 * m_err from its argument, plus its own 3 + 2|m| ULP.
-    spec += (v + prop) * (std::expm1(std::log(2.0) * m_err) + ulps(3.0 + 2.0 * std::abs(m), 1.0));
+    spec += scaleBound(std::expm1(std::log(2.0) * m_err) + ulps(3.0 + 2.0 * std::abs(m), 1.0),
+                       v + prop);
   }
   return GlslFloat::withBound(v, prop + spec);
 }

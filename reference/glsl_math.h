@@ -26,6 +26,15 @@ inline double exp2(double x) { return std::exp2(x); }
 inline double log2(double x) { return std::log2(x); }
 inline bool isfinite(double x) { return std::isfinite(x); }
 
+// And for float, so that a test can evaluate the reference in actual fp32 on the CPU.
+inline float abs(float x) { return std::abs(x); }
+inline float max(float a, float b) { return std::max(a, b); }
+inline float min(float a, float b) { return std::min(a, b); }
+inline float sqrt(float x) { return std::sqrt(x); }
+inline float inversesqrt(float x) { return 1.0f / std::sqrt(x); }
+inline float pow(float x, float y) { return std::pow(x, y); }
+inline bool isfinite(float x) { return std::isfinite(x); }
+
 inline double valueOf(double x) { return x; }
 inline double valueOf(GlslFloat x) { return x.value; }
 inline double boundOf(double) { return 0.0; }
@@ -59,8 +68,8 @@ inline GlslFloat dot(const Vec3<GlslFloat>& a, const Vec3<GlslFloat>& b) {
   for (int i = 0; i < 3; ++i) {
     value += a[i].value * b[i].value;
     magnitude += std::abs(a[i].value * b[i].value);
-    propagated += std::abs(a[i].value) * b[i].bound + std::abs(b[i].value) * a[i].bound +
-                  a[i].bound * b[i].bound;
+    propagated += scaleBound(std::abs(a[i].value), b[i].bound) +
+                  scaleBound(std::abs(b[i].value), a[i].bound) + scaleBound(a[i].bound, b[i].bound);
   }
   const double gamma3 = 3.0 * kUnitRoundoff / (1.0 - 3.0 * kUnitRoundoff);
   return GlslFloat::withBound(value, propagated + gamma3 * (magnitude + propagated) + 3.0 * kFltMin);

@@ -128,18 +128,21 @@ json toJson(const ValidateRun& run) {
 
 void printTermTable(std::ostream& out, const check::BrdfComparison& c) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-10s %9s %10s %10s %8s %13s %13s %11s %8s  %s\n", "term",
-                "values", "max rel", "p99 rel", "max ULP", "NaN/Inf gpu", "NaN/Inf ref",
-                "err/tol", "fails", "verdict");
+  out << "err/tol: largest |gpu - ref| / tolerance (pass below 1); unbounded: values whose fp32 "
+         "bound is infinite (ill-conditioned: only NaN/Inf are checked there)\n";
+  std::snprintf(line, sizeof line, "%-10s %9s %9s %9s %10s %11s %11s %9s %9s %7s  %s\n",
+                "term", "values", "max rel", "p99 rel", "max ULP", "NaN/Inf gpu", "NaN/Inf ref",
+                "unbounded", "err/tol", "fails", "verdict");
   out << line;
   for (const auto& t : c.terms) {
     const std::string gpu_nf = std::to_string(t.gpu_nan) + "/" + std::to_string(t.gpu_inf);
     const std::string ref_nf = std::to_string(t.ref_nan) + "/" + std::to_string(t.ref_inf);
-    std::snprintf(line, sizeof line, "%-10s %9lld %10s %10s %8lld %13s %13s %11s %8lld  %s\n",
+    std::snprintf(line, sizeof line, "%-10s %9lld %9s %9s %10lld %11s %11s %9lld %9s %7lld  %s\n",
                   t.term.c_str(), static_cast<long long>(t.values), sci(t.max_relative).c_str(),
                   sci(t.p99_relative).c_str(), static_cast<long long>(t.max_ulp), gpu_nf.c_str(),
-                  ref_nf.c_str(), sci(t.max_bound_ratio).c_str(),
-                  static_cast<long long>(t.failures), t.pass() ? "pass" : "FAIL");
+                  ref_nf.c_str(), static_cast<long long>(t.unbounded),
+                  sci(t.max_bound_ratio).c_str(), static_cast<long long>(t.failures),
+                  t.pass() ? "pass" : "FAIL");
     out << line;
   }
 }

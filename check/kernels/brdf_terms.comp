@@ -28,6 +28,8 @@ struct Result {
   vec4 specular;
   vec4 diffuse;
   vec4 light;  // distance, attenuation
+  vec4 light_in;
+  vec4 direct;
   vec4 radiance;
 };
 
@@ -72,7 +74,11 @@ void main() {
   light.color = s.light_color_intensity.rgb;
   light.intensity = s.light_color_intensity.w;
   float distance = length(light.position - s.P.xyz);
-  r.light = vec4(distance, pointLightAttenuation(distance, light.range), 0.0, 0.0);
+  float attenuation = pointLightAttenuation(distance, light.range);
+  r.light = vec4(distance, attenuation, 0.0, 0.0);
+  vec3 lightIn = light.color * (light.intensity * attenuation);
+  r.light_in = vec4(lightIn, 0.0);
+  r.direct = vec4(computeDirect(sv, mat, lightIn), 0.0);
   r.radiance = vec4(shadePointLight(s.P.xyz, s.N.xyz, s.V.xyz, mat, light), 0.0);
   results[i] = r;
 }

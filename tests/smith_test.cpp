@@ -1,0 +1,85 @@
+// Properties of the reference Smith geometry terms G_Smith (reference/smith.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reference/smith.h"
+
+namespace pbrcheck::ref {
+namespace {
+
+const GeometryModel kModels[] = {GeometryModel::kSmithSchlickDirect,
+                                 GeometryModel::kSmithSchlickIbl,
+                                 GeometryModel::kSmithGgxHeightCorrelated};
+
+BrdfModel with(GeometryModel g) {
+  BrdfModel m;
+  m.geometry = g;
+  return m;
+}
+
+// G is a fraction of microfacets: within [0, 1] over a dense grid of (NoV, NoL, roughness), and
+// 0 for a light on the horizon.
+TEST(Smith, GeometryTermIsAFraction) {
+  for (auto g : kModels) {
+    const BrdfModel m = with(g);
+    for (int r = 0; r <= 20; ++r)
+      for (int v = 0; v <= 40; ++v)
+        for (int l = 0; l <= 40; ++l) {
+          const double NoV = std::max(v / 40.0, 1e-4), NoL = l / 40.0;
+          const double G = G_Smith(NoV, NoL, r / 20.0, m);
+          ASSERT_GE(G, 0.0) << name(g);
+          ASSERT_LE(G, 1.0 + 1e-15) << name(g) << " NoV " << NoV << " NoL " << NoL;
+        }
+    EXPECT_EQ(G_Smith(0.5, 0.0, 0.5, m), 0.0) << name(g) << ": a light on the horizon is shadowed";
+  }
+}
+
+// Smith's G is symmetric in V and L (the reciprocity of the BRDF needs it).
+TEST(Smith, SymmetricInViewAndLight) {
+  for (auto g : kModels)
+    for (double r : {0.1, 0.5, 0.9})
+      for (double a : {0.05, 0.3, 0.8})
+        for (double b : {0.01, 0.5, 1.0})
+          EXPECT_NEAR(G_Smith(a, b, r, with(g)), G_Smith(b, a, r, with(g)), 1e-15) << name(g);
+}
+
+// The height-correlated form equals 1 / (1 + Lambda(v) + Lambda(l)) with GGX's
+// Lambda(theta) = (-1 + sqrt(1 + alpha^2 tan^2 theta)) / 2 (Heitz 2014 eqs. 72 and 99): an
+// independent formula for the same function.
+TEST(Smith, HeightCorrelatedMatchesHeitzLambda) {
+  auto lambda = [](double cos_theta, double alpha) {
+    const double tan2 = (1.0 - cos_theta * cos_theta) / (cos_theta * cos_theta);
+    return (-1.0 + std::sqrt(1.0 + alpha * alpha * tan2)) / 2.0;
+  };
+  const BrdfModel m = with(GeometryModel::kSmithGgxHeightCorrelated);
+  for (double r : {0.05, 0.2, 0.5, 0.8, 1.0})
+    for (double NoV : {0.01, 0.2, 0.6, 1.0})
+      for (double NoL : {0.03, 0.4, 0.9, 1.0}) {
+        const double alpha = r * r;
+        const double heitz = 1.0 / (1.0 + lambda(NoV, alpha) + lambda(NoL, alpha));
+        EXPECT_NEAR(G_Smith(NoV, NoL, r, m), heitz, 1e-13);
+      }
+}
+
+// Karis 2013's k for the two uses: (r + 1)^2 / 8 for analytic lights, r^2 / 2 for IBL.
+TEST(Smith, SchlickKRemap) {
+  EXPECT_DOUBLE_EQ(schlickK(0.0, GeometryModel::kSmithSchlickDirect), 1.0 / 8.0);
+  EXPECT_DOUBLE_EQ(schlickK(1.0, GeometryModel::kSmithSchlickDirect), 0.5);
+  EXPECT_DOUBLE_EQ(schlickK(0.6, GeometryModel::kSmithSchlickIbl), 0.18);
+}
+
+// Karis 2013: with k = alpha / 2 Schlick's G1 "matches Smith for alpha = 1": there GGX's exact
+// G1 = 2 / (1 + sqrt(1 + tan^2)) = 2 NoX / (1 + NoX), which is Schlick's form with k = 1/2.
+TEST(Smith, SchlickIblMatchesExactGgxAtAlphaOne) {
+  const BrdfModel m;
+  for (double NoX : {0.01, 0.1, 0.5, 0.9, 1.0}) {
+    const double tan2 = (1.0 - NoX * NoX) / (NoX * NoX);
+    const double exact = 2.0 / (1.0 + std::sqrt(1.0 + tan2));
+    EXPECT_NEAR(G_SchlickGGX(NoX, schlickK(1.0, GeometryModel::kSmithSchlickIbl), m), exact,
+                1e-15);
+  }
+}
+
+}  // namespace
+}  // namespace pbrcheck::ref

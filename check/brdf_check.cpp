@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "check/sweep.h"
-#include "gpu/buffer.h"
 #include "gpu/shader_library.h"
 #include "io/error.h"
 #include "io/files.h"
@@ -87,8 +86,8 @@ enum Term { kVectors, kMaterial, kD, kG, kF, kSpecular, kDiffuse, kLight, kDirec
 
 std::vector<TermAccumulator> makeAccumulators() {
   return {
-      TermAccumulator("vectors", {"NoL", "NoV", "NoH", "LoH", "H.x", "H.y", "H.z", "R.x", "R.y",
-                                  "R.z"}),
+      TermAccumulator("vectors",
+                      {"NoL", "NoV", "NoH", "LoH", "H.x", "H.y", "H.z", "R.x", "R.y", "R.z"}),
       TermAccumulator("material", {"f0.r", "f0.g", "f0.b", "diffuse_color.r", "diffuse_color.g",
                                    "diffuse_color.b"}),
       TermAccumulator("D", {"D"}),
@@ -96,8 +95,8 @@ std::vector<TermAccumulator> makeAccumulators() {
       TermAccumulator("F", {"F.r", "F.g", "F.b"}),
       TermAccumulator("specular", {"r", "g", "b"}),
       TermAccumulator("diffuse", {"r", "g", "b"}),
-      TermAccumulator("light", {"distance", "attenuation", "light_in.r", "light_in.g",
-                                "light_in.b"}),
+      TermAccumulator("light",
+                      {"distance", "attenuation", "light_in.r", "light_in.g", "light_in.b"}),
       TermAccumulator("direct", {"r", "g", "b"}),
       TermAccumulator("radiance", {"r", "g", "b"}),
   };
@@ -160,7 +159,6 @@ void compareSample(int64_t i, const BrdfSample& s, const BrdfGpuResult& g,
   // the end-to-end radiance is not (a light within float error of the horizon).
   addVec(acc[kDirect], i, 0, g.direct, ref::computeDirect(gsv, mat, v3(g.light_in), model));
   addVec(acc[kRadiance], i, 0, g.radiance, ref::shadePointLight(P, N, V, mat, light, model));
-
 }
 
 std::string fmt(double x) {
@@ -215,29 +213,35 @@ std::vector<std::string> missingEntryPoints(const std::string& source) {
   return missing;
 }
 
-gpu::Program buildBrdfKernel(const BrdfUnderTest& brdf) {
+BrdfKernel::BrdfKernel(const BrdfUnderTest& brdf) {
   gpu::IncludeOptions options;
   options.overrides[kBrdfInclude] = {brdf.display_name, brdf.text, brdf.directory};
-  return gpu::Program::compute(gpu::loadProjectShader("check/kernels/brdf_terms.comp", options));
+  program_ =
+      gpu::Program::compute(gpu::loadProjectShader("check/kernels/brdf_terms.comp", options));
 }
 
-std::vector<BrdfGpuResult> runBrdfKernel(const gpu::Program& kernel,
-                                         const std::vector<BrdfSample>& samples) {
-  const auto in = gpu::StorageBuffer::from(std::span<const BrdfSample>(samples));
-  gpu::StorageBuffer out(samples.size() * sizeof(BrdfGpuResult));
-  in.bindBase(0);
-  out.bindBase(1);
-  glUseProgram(kernel.id());
-  glUniform1ui(kernel.uniform("u_count"), static_cast<GLuint>(samples.size()));
+const std::vector<BrdfGpuResult>& BrdfKernel::run(const std::vector<BrdfSample>& samples) {
+  const size_t n = samples.size();
+  if (n > capacity_) {
+    in_ = gpu::StorageBuffer(n * sizeof(BrdfSample));
+    out_ = gpu::StorageBuffer(n * sizeof(BrdfGpuResult));
+    capacity_ = n;
+  }
+  in_.upload(samples.data(), n * sizeof(BrdfSample));
+  in_.bindBase(0);
+  out_.bindBase(1);
+  glUseProgram(program_.id());
+  glUniform1ui(program_.uniform("u_count"), static_cast<GLuint>(n));
   // At most 65535 groups per dimension (the GL 4.3 minimum): larger batches spread along y, and
   // the kernel folds (x, y) back into one index.
-  const GLuint groups = static_cast<GLuint>((samples.size() + kWorkgroupSize - 1) / kWorkgroupSize);
-  const GLuint x = std::min<GLuint>(groups, 65535u);
+  const GLuint groups = static_cast<GLuint>((n + kWorkgroupSize - 1) / kWorkgroupSize);
+  const GLuint x = std::max<GLuint>(1, std::min<GLuint>(groups, 65535u));
   glDispatchCompute(x, (groups + x - 1) / x, 1);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  auto results = out.read<BrdfGpuResult>(samples.size());
+  results_.resize(n);
+  out_.readInto(results_.data(), n * sizeof(BrdfGpuResult));
   glUseProgram(0);
-  return results;
+  return results_;
 }
 
 bool BrdfComparison::pass() const {
@@ -265,8 +269,8 @@ void BrdfComparer::add(int64_t first, const std::vector<BrdfSample>& samples,
   tbb::parallel_for(int64_t{0}, chunks, [&](int64_t c) {
     auto acc = makeAccumulators();
     for (int64_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k)
-      compareSample(first + k, samples[static_cast<size_t>(k)], gpu[static_cast<size_t>(k)],
-                    model_, acc);
+      compareSample(first + k, samples[static_cast<size_t>(k)], gpu[static_cast<size_t>(k)], model_,
+                    acc);
     partial[static_cast<size_t>(c)] = std::move(acc);
   });
   for (const auto& p : partial)
@@ -279,14 +283,14 @@ BrdfComparison BrdfComparer::finish() const {
   return out;
 }
 
-BrdfComparison checkBrdf(const gpu::Program& kernel, const SweepSpec& sweep,
-                         const ref::BrdfModel& model, int64_t batch,
-                         const std::function<void(int64_t, int64_t)>& progress) {
+BrdfComparison checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
+                         int64_t batch, const std::function<void(int64_t, int64_t)>& progress) {
   BrdfComparer comparer(model);
+  std::vector<BrdfSample> samples;
   for (int64_t first = 0; first < sweep.count; first += batch) {
     const int64_t n = std::min(batch, sweep.count - first);
-    const auto samples = generateSamples(sweep, first, n);
-    comparer.add(first, samples, runBrdfKernel(kernel, samples));
+    generateSamples(sweep, first, n, samples);
+    comparer.add(first, samples, kernel.run(samples));
     if (progress) progress(first + n, sweep.count);
   }
   return comparer.finish();
@@ -295,8 +299,8 @@ BrdfComparison checkBrdf(const gpu::Program& kernel, const SweepSpec& sweep,
 std::string describeSample(const BrdfSample& s) {
   std::ostringstream o;
   o << "N = " << fmt(s.N, 3) << ", V = " << fmt(s.V, 3) << ", L = " << fmt(s.L, 3)
-    << ", base color = " << fmt(s.color_roughness, 3) << ", roughness = "
-    << fmt(s.color_roughness.w) << ", metalness = " << fmt(s.material.x)
+    << ", base color = " << fmt(s.color_roughness, 3)
+    << ", roughness = " << fmt(s.color_roughness.w) << ", metalness = " << fmt(s.material.x)
     << ", P = " << fmt(s.P, 3) << ", light position = " << fmt(s.light_position_range, 3)
     << ", range = " << fmt(s.light_position_range.w)
     << ", light color = " << fmt(s.light_color_intensity, 3)

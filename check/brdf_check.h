@@ -12,6 +12,7 @@
 #include "check/brdf_sample.h"
 #include "check/sweep.h"
 #include "check/term_stats.h"
+#include "gpu/buffer.h"
 #include "gpu/program.h"
 #include "reference/brdf_model.h"
 
@@ -33,10 +34,22 @@ const std::vector<std::string>& brdfEntryPoints();
 // Names the entry points `source` (includes resolved) does not define.
 std::vector<std::string> missingEntryPoints(const std::string& source);
 
-// The compute kernel with `brdf` in place; ShaderError (exit 2) if it does not compile.
-gpu::Program buildBrdfKernel(const BrdfUnderTest& brdf);
-std::vector<BrdfGpuResult> runBrdfKernel(const gpu::Program& kernel,
-                                         const std::vector<BrdfSample>& samples);
+// The compute kernel with `brdf` in place, and the buffers it runs on, kept from one batch to the
+// next (allocating them afresh costs more than the dispatch).
+class BrdfKernel {
+ public:
+  // ShaderError (exit 2) if the kernel does not compile with `brdf`.
+  explicit BrdfKernel(const BrdfUnderTest& brdf);
+  // Every term of every sample; the result stays valid until the next call.
+  const std::vector<BrdfGpuResult>& run(const std::vector<BrdfSample>& samples);
+  const gpu::Program& program() const { return program_; }
+
+ private:
+  gpu::Program program_;
+  gpu::StorageBuffer in_, out_;
+  size_t capacity_ = 0;
+  std::vector<BrdfGpuResult> results_;
+};
 
 struct BrdfComparison {
   std::vector<TermStats> terms;
@@ -61,8 +74,8 @@ class BrdfComparer {
 
 // The whole check: the sweep in batches of `batch` samples through the kernel and the reference.
 // `progress(done, total)` is called after each batch when given.
-BrdfComparison checkBrdf(const gpu::Program& kernel, const SweepSpec& sweep,
-                         const ref::BrdfModel& model, int64_t batch = 1 << 18,
+BrdfComparison checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
+                         int64_t batch = 1 << 18,
                          const std::function<void(int64_t, int64_t)>& progress = {});
 
 // The inputs of one configuration, printed in full ("N = (x, y, z) ..."), for the worst cases.

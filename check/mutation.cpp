@@ -1,5 +1,7 @@
 #include "check/mutation.h"
 
+#include <optional>
+
 #include "gpu/shader_library.h"
 #include "io/error.h"
 #include "io/json_reader.h"
@@ -35,8 +37,9 @@ BrdfUnderTest applyMutant(const BrdfUnderTest& base, const Mutant& mutant) {
     if (count++ == 0) at = p;
   }
   if (count != 1)
-    throw InputError(base.display_name + ": mutant \"" + mutant.id + "\" expects its text to occur once, found " +
-                     std::to_string(count) + " times: \"" + mutant.find + "\"");
+    throw InputError(base.display_name + ": mutant \"" + mutant.id +
+                     "\" expects its text to occur once, found " + std::to_string(count) +
+                     " times: \"" + mutant.find + "\"");
   BrdfUnderTest m = base;
   m.text.replace(at, mutant.find.size(), mutant.replace);
   m.display_name = base.display_name + " [mutant " + mutant.id + "]";
@@ -48,15 +51,15 @@ MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const S
   MutantOutcome out;
   out.mutant = mutant;
   const BrdfUnderTest mutated = applyMutant(base, mutant);
-  gpu::Program kernel;
+  std::optional<BrdfKernel> kernel;
   try {
-    kernel = buildBrdfKernel(mutated);
+    kernel.emplace(mutated);
   } catch (const gpu::ShaderError& e) {
     out.compiled = false;
     out.compile_log = e.what();
     return out;
   }
-  const BrdfComparison result = checkBrdf(kernel, sweep, model);
+  const BrdfComparison result = checkBrdf(*kernel, sweep, model);
   for (const auto& t : result.terms) {
     if (!t.pass()) out.caught_by.push_back(t.term);
     out.failures += t.failures;

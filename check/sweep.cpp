@@ -77,27 +77,33 @@ glm::dvec3 direction(const glm::dvec3& n, double cos_theta, double phi) {
 
 // Configurations with exact dot products, in the frame N = +z: (V, L).
 constexpr std::array<std::array<double, 6>, 10> kSpecial = {{
-    {0, 0, 1, 0, 0, 1},           // V = L = N: NoH = NoL = NoV = LoH = 1
-    {0, 0, 1, 1, 0, 0},           // light exactly on the horizon: NoL = 0
-    {0, 0, 1, 0, 0, -1},          // L = -V: V + L = 0
-    {1, 0, 0, 0, 0, 1},           // view exactly on the horizon: NoV = 0
-    {1, 0, 0, 1, 0, 0},           // both on the horizon, L = V
-    {0.6, 0, 0.8, -0.6, 0, 0.8},  // mirror configuration: H = N
-    {0.6, 0, 0.8, 0.6, 0, 0.8},   // retro-reflection: L = V
-    {0, 0.6, 0.8, 0, -0.6, -0.8}, // L = -V off the normal
-    {0.6, 0, 0.8, 0, 0, -1},      // light straight below
-    {0, 0, -1, 0, 0, 1},          // viewed from below
+    {0, 0, 1, 0, 0, 1},            // V = L = N: NoH = NoL = NoV = LoH = 1
+    {0, 0, 1, 1, 0, 0},            // light exactly on the horizon: NoL = 0
+    {0, 0, 1, 0, 0, -1},           // L = -V: V + L = 0
+    {1, 0, 0, 0, 0, 1},            // view exactly on the horizon: NoV = 0
+    {1, 0, 0, 1, 0, 0},            // both on the horizon, L = V
+    {0.6, 0, 0.8, -0.6, 0, 0.8},   // mirror configuration: H = N
+    {0.6, 0, 0.8, 0.6, 0, 0.8},    // retro-reflection: L = V
+    {0, 0.6, 0.8, 0, -0.6, -0.8},  // L = -V off the normal
+    {0.6, 0, 0.8, 0, 0, -1},       // light straight below
+    {0, 0, -1, 0, 0, 1},           // viewed from below
 }};
 
 // The six axis-aligned normals, as exact permutations and sign flips of (x, y, z).
 glm::dvec3 axisFrame(int axis, const glm::dvec3& v) {
   switch (axis) {
-    case 0: return {v.x, v.y, v.z};    // N = +z
-    case 1: return {v.x, v.y, -v.z};   // N = -z
-    case 2: return {v.z, v.x, v.y};    // N = +x
-    case 3: return {-v.z, v.x, v.y};   // N = -x
-    case 4: return {v.y, v.z, v.x};    // N = +y
-    default: return {v.y, -v.z, v.x};  // N = -y
+    case 0:
+      return {v.x, v.y, v.z};  // N = +z
+    case 1:
+      return {v.x, v.y, -v.z};  // N = -z
+    case 2:
+      return {v.z, v.x, v.y};  // N = +x
+    case 3:
+      return {-v.z, v.x, v.y};  // N = -x
+    case 4:
+      return {v.y, v.z, v.x};  // N = +y
+    default:
+      return {v.y, -v.z, v.x};  // N = -y
   }
 }
 
@@ -109,8 +115,12 @@ glm::vec4 toFloat4(const glm::dvec3& v, double w = 0.0) {
 // --- JSON -------------------------------------------------------------------------------------
 
 json toJson(const ScalarSpec& s) {
-  return json{{"min", s.min},           {"max", s.max},         {"log_fraction", s.log_fraction},
-              {"log_min", s.log_min},   {"log_max", s.log_max}, {"exact", s.exact},
+  return json{{"min", s.min},
+              {"max", s.max},
+              {"log_fraction", s.log_fraction},
+              {"log_min", s.log_min},
+              {"log_max", s.log_max},
+              {"exact", s.exact},
               {"exact_fraction", s.exact_fraction}};
 }
 
@@ -118,7 +128,8 @@ ScalarSpec readScalar(const JsonReader& r, ScalarSpec s, double lo, double hi) {
   r.requireObject({"min", "max", "log_fraction", "log_min", "log_max", "exact", "exact_fraction"});
   if (auto v = r.optional("min")) s.min = v->number(lo, hi);
   if (auto v = r.optional("max")) s.max = v->number(lo, hi);
-  if (s.min > s.max) r.fail("min (" + std::to_string(s.min) + ") is above max (" + std::to_string(s.max) + ")");
+  if (s.min > s.max)
+    r.fail("min (" + std::to_string(s.min) + ") is above max (" + std::to_string(s.max) + ")");
   if (auto v = r.optional("log_fraction")) s.log_fraction = v->number(0.0, 1.0);
   if (auto v = r.optional("log_min")) s.log_min = v->number(std::max(lo, 1e-300), hi);
   if (auto v = r.optional("log_max")) s.log_max = v->number(std::max(lo, 1e-300), hi);
@@ -197,9 +208,11 @@ SweepSpec parseSweep(const std::string& text, const std::string& file) {
   }
   if (auto l = r.optional("light")) {
     l->requireObject({"distance", "range", "intensity"});
-    if (auto v = l->optional("distance")) s.light_distance = readScalar(*v, s.light_distance, 1e-6, 1e6);
+    if (auto v = l->optional("distance"))
+      s.light_distance = readScalar(*v, s.light_distance, 1e-6, 1e6);
     if (auto v = l->optional("range")) s.light_range = readScalar(*v, s.light_range, 1e-6, 1e6);
-    if (auto v = l->optional("intensity")) s.light_intensity = readScalar(*v, s.light_intensity, 0.0, 1e9);
+    if (auto v = l->optional("intensity"))
+      s.light_intensity = readScalar(*v, s.light_intensity, 0.0, 1e9);
   }
   if (auto v = r.optional("position_extent")) s.position_extent = v->number(0.0, 1e4);
   return s;
@@ -246,11 +259,17 @@ BrdfSample generateSample(const SweepSpec& spec, int64_t index) {
   }
 }
 
-std::vector<BrdfSample> generateSamples(const SweepSpec& spec, int64_t first, int64_t count) {
-  std::vector<BrdfSample> samples(static_cast<size_t>(count));
+void generateSamples(const SweepSpec& spec, int64_t first, int64_t count,
+                     std::vector<BrdfSample>& out) {
+  out.resize(static_cast<size_t>(count));
   tbb::parallel_for(int64_t{0}, count, [&](int64_t k) {
-    samples[static_cast<size_t>(k)] = generateSample(spec, first + k);
+    out[static_cast<size_t>(k)] = generateSample(spec, first + k);
   });
+}
+
+std::vector<BrdfSample> generateSamples(const SweepSpec& spec, int64_t first, int64_t count) {
+  std::vector<BrdfSample> samples;
+  generateSamples(spec, first, count, samples);
   return samples;
 }
 

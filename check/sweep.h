@@ -53,5 +53,8 @@ std::string toJson(const SweepSpec& spec);
 // Sample `index` of the sweep: a pure function of (spec, index).
 BrdfSample generateSample(const SweepSpec& spec, int64_t index);
 std::vector<BrdfSample> generateSamples(const SweepSpec& spec, int64_t first, int64_t count);
+// The same into `out`, whose memory is reused from one batch to the next.
+void generateSamples(const SweepSpec& spec, int64_t first, int64_t count,
+                     std::vector<BrdfSample>& out);
 
 }  // namespace pbrcheck::check

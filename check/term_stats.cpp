@@ -14,7 +14,8 @@ int64_t ulpDistance(float a, float b) {
   return std::abs(ordered(a) - ordered(b));
 }
 
-TermAccumulator::TermAccumulator(std::string term, std::vector<std::string> components) {
+TermAccumulator::TermAccumulator(std::string term, std::vector<std::string> components)
+    : histogram_(static_cast<size_t>((kMaxExponent - kMinExponent) * kBinsPerDecade + 2), 0) {
   s_.term = std::move(term);
   s_.components = std::move(components);
 }
@@ -65,7 +66,12 @@ void TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslF
   if (w.ratio > 1.0) ++s_.failures;
   s_.max_relative = std::max(s_.max_relative, w.relative);
   s_.max_bound_ratio = std::max(s_.max_bound_ratio, w.ratio);
-  relative_.push_back(static_cast<float>(std::min(w.relative, 3.0e38)));
+  size_t bin = 0;
+  if (w.relative > 0.0) {
+    const double position = (std::log10(w.relative) - kMinExponent) * kBinsPerDecade;
+    bin = position < 0.0 ? 1 : std::min(histogram_.size() - 1, 1 + static_cast<size_t>(position));
+  }
+  ++histogram_[bin];
   keepWorse(s_.worst, w, true);
   keepWorse(s_.worst_relative, w, false);
 }
@@ -85,17 +91,24 @@ void TermAccumulator::merge(const TermAccumulator& o) {
   s_.max_bound_ratio = std::max(s_.max_bound_ratio, o.s_.max_bound_ratio);
   if (o.s_.worst.sample >= 0) keepWorse(s_.worst, o.s_.worst, true);
   if (o.s_.worst_relative.sample >= 0) keepWorse(s_.worst_relative, o.s_.worst_relative, false);
-  relative_.insert(relative_.end(), o.relative_.begin(), o.relative_.end());
+  for (size_t b = 0; b < histogram_.size(); ++b) histogram_[b] += o.histogram_[b];
 }
 
 TermStats TermAccumulator::finish() const {
   TermStats out = s_;
   out.samples = samples_;
-  if (!relative_.empty()) {
-    std::vector<float> r = relative_;
-    const size_t k = std::min(r.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(r.size())));
-    std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(k), r.end());
-    out.p99_relative = r[k];
+  const int64_t rank = static_cast<int64_t>(std::ceil(0.99 * static_cast<double>(s_.values)));
+  int64_t seen = 0;
+  for (size_t b = 0; b < histogram_.size() && s_.values > 0; ++b) {
+    seen += histogram_[b];
+    if (seen < rank) continue;
+    if (b == 0)
+      out.p99_relative = 0.0;
+    else if (b == histogram_.size() - 1)
+      out.p99_relative = out.max_relative;
+    else
+      out.p99_relative = std::pow(10.0, kMinExponent + static_cast<double>(b) / kBinsPerDecade);
+    break;
   }
   return out;
 }

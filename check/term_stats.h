@@ -35,7 +35,7 @@ struct TermStats {
   int64_t samples = 0;  // configurations
   int64_t values = 0;   // configurations x components
   double max_relative = 0.0;
-  double p99_relative = 0.0;
+  double p99_relative = 0.0;  // upper edge of the histogram bin that holds the 99th percentile
   double max_absolute = 0.0;
   int64_t max_ulp = 0;
   int64_t gpu_nan = 0, gpu_inf = 0, ref_nan = 0, ref_inf = 0;
@@ -61,7 +61,11 @@ class TermAccumulator {
   TermStats s_;
   int64_t samples_ = 0;  // distinct configurations added (they arrive in order)
   int64_t last_sample_ = -1;
-  std::vector<float> relative_;
+  // Relative errors in bins of 1/kBinsPerDecade decade over [1e-16, 1e4], with a bin for exact
+  // zeros first and one for everything above last: p99 in constant memory, merged by addition.
+  static constexpr int kBinsPerDecade = 64;
+  static constexpr int kMinExponent = -16, kMaxExponent = 4;
+  std::vector<int64_t> histogram_;
 };
 
 // Distance in units in the last place between two finite floats (0 for a == b, 1 for neighbours).

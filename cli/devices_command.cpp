@@ -16,8 +16,7 @@ int runDevices(const DevicesOptions&) {
   std::printf("EGL devices (use with --gpu-device N):\n");
   if (devices.empty()) std::printf("  none (EGL_EXT_device_enumeration is not offered)\n");
   for (const auto& d : devices) {
-    std::printf("  %d: %s%s%s\n", d.index, d.renderer.c_str(),
-                d.software ? " [software]" : "",
+    std::printf("  %d: %s%s%s\n", d.index, d.renderer.c_str(), d.software ? " [software]" : "",
                 d.drm_device.empty() ? "" : (" [" + d.drm_device + "]").c_str());
   }
   try {

@@ -12,8 +12,9 @@
 
 int main(int argc, char** argv) {
   using namespace pbrcheck;
-  CLI::App app{"pbrcheck: cross-checks a PBR shader on the GPU against a double-precision "
-               "reference, and proves the check catches seeded shader bugs."};
+  CLI::App app{
+      "pbrcheck: cross-checks a PBR shader on the GPU against a double-precision "
+      "reference, and proves the check catches seeded shader bugs."};
   app.require_subcommand(1);
   app.set_version_flag("--version", reports::pbrcheckVersion());
 

@@ -91,7 +91,8 @@ int runValidate(const ValidateOptions& o) {
     return kExitPass;
   }
   // Every input is read and checked before the GPU is touched.
-  check::SweepSpec sweep = o.sweep_file.empty() ? check::defaultSweep() : check::loadSweep(o.sweep_file);
+  check::SweepSpec sweep =
+      o.sweep_file.empty() ? check::defaultSweep() : check::loadSweep(o.sweep_file);
   if (o.count) sweep.count = *o.count;
   const ref::BrdfModel model = modelFrom(o);
   const check::BrdfUnderTest brdf =
@@ -132,7 +133,7 @@ int runValidate(const ValidateOptions& o) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const gpu::Program kernel = check::buildBrdfKernel(brdf);
+  check::BrdfKernel kernel(brdf);
   run.comparison = check::checkBrdf(kernel, sweep, model);
   run.seconds_brdf = secondsSince(t0);
   if (!o.quiet) {

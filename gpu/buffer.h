@@ -32,6 +32,13 @@ class StorageBuffer {
   StorageBuffer& operator=(const StorageBuffer&) = delete;
 
   void bindBase(GLuint binding) const { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, id_); }
+  void upload(const void* data, size_t bytes) {
+    glNamedBufferSubData(id_, 0, static_cast<GLsizeiptr>(bytes), data);
+  }
+  // Into memory the caller keeps: a fresh vector per read pays its page faults every time.
+  void readInto(void* data, size_t bytes) const {
+    glGetNamedBufferSubData(id_, 0, static_cast<GLsizeiptr>(bytes), data);
+  }
   template <class T>
   std::vector<T> read(size_t count) const {
     std::vector<T> out(count);

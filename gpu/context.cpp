@@ -23,17 +23,28 @@ bool hasToken(const std::string& list, const std::string& token) {
 
 std::string eglErrorName(EGLint e) {
   switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+      return "EGL_BAD_SURFACE";
     default: {
       char buf[32];
       std::snprintf(buf, sizeof buf, "EGL error 0x%04x", e);
@@ -59,8 +70,7 @@ void requireEgl() {
 std::string clientExtensions() { return str(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)); }
 
 std::vector<EGLDeviceEXT> queryDevices(const std::string& client) {
-  if (!hasToken(client, "EGL_EXT_device_enumeration") &&
-      !hasToken(client, "EGL_EXT_device_base"))
+  if (!hasToken(client, "EGL_EXT_device_enumeration") && !hasToken(client, "EGL_EXT_device_base"))
     return {};
   EGLint n = 0;
   if (!eglQueryDevicesEXT(0, nullptr, &n) || n <= 0) return {};
@@ -72,31 +82,48 @@ std::vector<EGLDeviceEXT> queryDevices(const std::string& client) {
 
 const char* severityName(GLenum s) {
   switch (s) {
-    case GL_DEBUG_SEVERITY_HIGH: return "high";
-    case GL_DEBUG_SEVERITY_MEDIUM: return "medium";
-    case GL_DEBUG_SEVERITY_LOW: return "low";
-    default: return "notification";
+    case GL_DEBUG_SEVERITY_HIGH:
+      return "high";
+    case GL_DEBUG_SEVERITY_MEDIUM:
+      return "medium";
+    case GL_DEBUG_SEVERITY_LOW:
+      return "low";
+    default:
+      return "notification";
   }
 }
 const char* sourceName(GLenum s) {
   switch (s) {
-    case GL_DEBUG_SOURCE_API: return "api";
-    case GL_DEBUG_SOURCE_WINDOW_SYSTEM: return "window-system";
-    case GL_DEBUG_SOURCE_SHADER_COMPILER: return "shader-compiler";
-    case GL_DEBUG_SOURCE_THIRD_PARTY: return "third-party";
-    case GL_DEBUG_SOURCE_APPLICATION: return "application";
-    default: return "other";
+    case GL_DEBUG_SOURCE_API:
+      return "api";
+    case GL_DEBUG_SOURCE_WINDOW_SYSTEM:
+      return "window-system";
+    case GL_DEBUG_SOURCE_SHADER_COMPILER:
+      return "shader-compiler";
+    case GL_DEBUG_SOURCE_THIRD_PARTY:
+      return "third-party";
+    case GL_DEBUG_SOURCE_APPLICATION:
+      return "application";
+    default:
+      return "other";
   }
 }
 const char* typeName(GLenum t) {
   switch (t) {
-    case GL_DEBUG_TYPE_ERROR: return "error";
-    case GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR: return "deprecated";
-    case GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR: return "undefined-behavior";
-    case GL_DEBUG_TYPE_PORTABILITY: return "portability";
-    case GL_DEBUG_TYPE_PERFORMANCE: return "performance";
-    case GL_DEBUG_TYPE_MARKER: return "marker";
-    default: return "other";
+    case GL_DEBUG_TYPE_ERROR:
+      return "error";
+    case GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR:
+      return "deprecated";
+    case GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR:
+      return "undefined-behavior";
+    case GL_DEBUG_TYPE_PORTABILITY:
+      return "portability";
+    case GL_DEBUG_TYPE_PERFORMANCE:
+      return "performance";
+    case GL_DEBUG_TYPE_MARKER:
+      return "marker";
+    default:
+      return "other";
   }
 }
 
@@ -129,8 +156,8 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum sev
   // Compiler messages reach the user through the compile log, mapped to file:line.
   if ((severity == GL_DEBUG_SEVERITY_HIGH || type == GL_DEBUG_TYPE_ERROR) &&
       source != GL_DEBUG_SOURCE_SHADER_COMPILER)
-    std::fprintf(stderr, "pbrcheck: GL debug [%s %s %s] %s\n", m.severity.c_str(),
-                 m.source.c_str(), m.type.c_str(), m.text.c_str());
+    std::fprintf(stderr, "pbrcheck: GL debug [%s %s %s] %s\n", m.severity.c_str(), m.source.c_str(),
+                 m.type.c_str(), m.text.c_str());
   if (impl->messages.size() < 1000) impl->messages.push_back(std::move(m));
 }
 
@@ -147,19 +174,20 @@ void openDisplay(Context::Impl& impl, const ContextOptions& options) {
   if (device) {
     const auto devices = queryDevices(client);
     if (!hasToken(client, "EGL_EXT_platform_device") || devices.empty())
-      throw InputError("no EGL device platform (EGL_EXT_platform_device) on this machine" +
-                       std::string(surfaceless ? "; run without --gpu-device for Mesa's surfaceless platform" : ""));
+      throw InputError(
+          "no EGL device platform (EGL_EXT_platform_device) on this machine" +
+          std::string(surfaceless ? "; run without --gpu-device for Mesa's surfaceless platform"
+                                  : ""));
     if (*device < 0 || *device >= static_cast<int>(devices.size()))
       throw InputError("no EGL device " + std::to_string(*device) + ": this machine has " +
-                       std::to_string(devices.size()) +
-                       " (indices 0.." + std::to_string(devices.size() - 1) +
-                       "; `pbrcheck devices` lists them)");
+                       std::to_string(devices.size()) + " (indices 0.." +
+                       std::to_string(devices.size() - 1) + "; `pbrcheck devices` lists them)");
     impl.display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT,
                                             devices[static_cast<size_t>(*device)], nullptr);
     impl.platform = "device " + std::to_string(*device);
   } else {
-    impl.display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                            nullptr);
+    impl.display =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     impl.platform = "surfaceless";
   }
   if (impl.display == EGL_NO_DISPLAY)
@@ -196,8 +224,8 @@ void createGlContext(Context::Impl& impl, const ContextOptions& options) {
   EGLConfig config = EGL_NO_CONFIG_KHR;
   const bool surfaceless_ok = hasToken(ext, "EGL_KHR_surfaceless_context");
   if (!hasToken(ext, "EGL_KHR_no_config_context") || !surfaceless_ok) {
-    const EGLint wanted[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                             EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint wanted[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                             EGL_NONE};
     EGLint n = 0;
     if (!eglChooseConfig(impl.display, wanted, &config, 1, &n) || n < 1)
       throw InputError("EGL on the " + impl.platform + " platform has no OpenGL pbuffer config");

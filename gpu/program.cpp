@@ -7,10 +7,14 @@ namespace {
 
 const char* stageName(GLenum stage) {
   switch (stage) {
-    case GL_COMPUTE_SHADER: return "compute";
-    case GL_VERTEX_SHADER: return "vertex";
-    case GL_FRAGMENT_SHADER: return "fragment";
-    default: return "shader";
+    case GL_COMPUTE_SHADER:
+      return "compute";
+    case GL_VERTEX_SHADER:
+      return "vertex";
+    case GL_FRAGMENT_SHADER:
+      return "fragment";
+    default:
+      return "shader";
   }
 }
 

@@ -105,7 +105,8 @@ class Assembler {
 
   Unit resolve(const std::string& name, bool system, const Unit& from, int line_no) {
     if (auto it = options_.overrides.find(name); it != options_.overrides.end())
-      return Unit{it->second.display_name, it->second.text, it->second.directory, "override:" + name};
+      return Unit{it->second.display_name, it->second.text, it->second.directory,
+                  "override:" + name};
     std::vector<fs::path> candidates;
     if (!system && !from.directory.empty()) candidates.push_back(from.directory / name);
     for (const auto& dir : options_.include_dirs) candidates.push_back(dir / name);
@@ -118,9 +119,10 @@ class Assembler {
       }
     }
     std::string looked;
-    for (const auto& c : candidates) looked += (looked.empty() ? "" : ", ") + c.parent_path().string();
-    throw InputError(from.name + ":" + std::to_string(line_no) + ": cannot find include \"" +
-                     name + "\" (looked in: " + (looked.empty() ? "nowhere" : looked) + ")");
+    for (const auto& c : candidates)
+      looked += (looked.empty() ? "" : ", ") + c.parent_path().string();
+    throw InputError(from.name + ":" + std::to_string(line_no) + ": cannot find include \"" + name +
+                     "\" (looked in: " + (looked.empty() ? "nowhere" : looked) + ")");
   }
 
   const IncludeOptions& options_;

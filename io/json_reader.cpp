@@ -12,15 +12,22 @@ namespace {
 
 std::string typeName(const nlohmann::json& j) {
   switch (j.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::object: return "an object";
-    case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::string: return "a string";
-    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned:
-    case nlohmann::json::value_t::number_float: return "a number";
-    default: return "an unknown value";
+    case nlohmann::json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unknown value";
   }
 }
 
@@ -48,8 +55,8 @@ nlohmann::json parseJson(const std::string& text, const std::string& file) {
     }
     std::string what = e.what();
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                     ": JSON " + what);
+    throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": JSON " +
+                     what);
   }
 }
 
@@ -112,9 +119,7 @@ void JsonReader::requireObject(std::initializer_list<const char*> allowed) const
   }
 }
 
-bool JsonReader::has(const char* key) const {
-  return value_->is_object() && value_->contains(key);
-}
+bool JsonReader::has(const char* key) const { return value_->is_object() && value_->contains(key); }
 
 JsonReader JsonReader::operator[](const char* key) const {
   if (!value_->is_object()) fail("expected an object, got " + typeName(*value_));

@@ -4,17 +4,22 @@ namespace pbrcheck::ref {
 
 std::string_view name(GeometryModel g) {
   switch (g) {
-    case GeometryModel::kSmithSchlickDirect: return "smith-schlick-direct";
-    case GeometryModel::kSmithSchlickIbl: return "smith-schlick-ibl";
-    case GeometryModel::kSmithGgxHeightCorrelated: return "smith-ggx-height-correlated";
+    case GeometryModel::kSmithSchlickDirect:
+      return "smith-schlick-direct";
+    case GeometryModel::kSmithSchlickIbl:
+      return "smith-schlick-ibl";
+    case GeometryModel::kSmithGgxHeightCorrelated:
+      return "smith-ggx-height-correlated";
   }
   return "?";
 }
 
 std::string_view name(DiffuseModel d) {
   switch (d) {
-    case DiffuseModel::kLambert: return "lambert";
-    case DiffuseModel::kLambertFresnelWeighted: return "lambert-fresnel-weighted";
+    case DiffuseModel::kLambert:
+      return "lambert";
+    case DiffuseModel::kLambertFresnelWeighted:
+      return "lambert-fresnel-weighted";
   }
   return "?";
 }

@@ -12,7 +12,8 @@
 //   exp2(x)                    3 + 2 |x| ULP
 //   log2(x)                    3 ULP outside [0.5, 2], absolute 2^-21 inside
 //   pow(x, y)                  inherited from exp2(y * log2(x))
-//   dot                        x0 y0 + x1 y1 + x2 y2 in any order: Higham's bound gamma_3 sum|x_i y_i|
+//   dot                        x0 y0 + x1 y1 + x2 y2 in any order: Higham's bound gamma_3 sum|x_i
+//   y_i|
 //                              ("Accuracy and Stability of Numerical Algorithms", eq. 3.5)
 //   cross, normalize, length, mix, reflect: inherited from their definitions in + - * and the
 //   functions above (see glsl_math.h, which writes them that way).
@@ -139,10 +140,10 @@ inline GlslFloat exp2(GlslFloat x) {
 
 inline GlslFloat log2(GlslFloat x) {
   const double v = std::log2(x.value);
-  const double prop = x.value - x.bound > 0.0
-                          ? propagateMonotone([](double t) { return std::log2(t); }, x.value,
-                                              x.bound)
-                          : INFINITY;
+  const double prop =
+      x.value - x.bound > 0.0
+          ? propagateMonotone([](double t) { return std::log2(t); }, x.value, x.bound)
+          : INFINITY;
   const double spec = (x.value >= 0.5 && x.value <= 2.0) ? 0x1p-21 : ulps(3.0, std::abs(v));
   return GlslFloat::withBound(v, prop + spec);
 }
@@ -151,8 +152,8 @@ inline GlslFloat log2(GlslFloat x) {
 // Written out here so that x -> 0 (log2 -> -inf, result -> 0) stays finite in the bound.
 inline GlslFloat pow(GlslFloat x, GlslFloat y) {
   const double v = std::pow(x.value, y.value);
-  const double prop = propagateMonotone([&](double t) { return std::pow(t, y.value); }, x.value,
-                                        x.bound, 0.0);
+  const double prop =
+      propagateMonotone([&](double t) { return std::pow(t, y.value); }, x.value, x.bound, 0.0);
   double spec = kFltMin;
   if (x.value > 0.0) {
     const double l = std::log2(x.value);

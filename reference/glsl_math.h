@@ -72,7 +72,8 @@ inline GlslFloat dot(const Vec3<GlslFloat>& a, const Vec3<GlslFloat>& b) {
                   scaleBound(std::abs(b[i].value), a[i].bound) + scaleBound(a[i].bound, b[i].bound);
   }
   const double gamma3 = 3.0 * kUnitRoundoff / (1.0 - 3.0 * kUnitRoundoff);
-  return GlslFloat::withBound(value, propagated + gamma3 * (magnitude + propagated) + 3.0 * kFltMin);
+  return GlslFloat::withBound(value,
+                              propagated + gamma3 * (magnitude + propagated) + 3.0 * kFltMin);
 }
 
 template <class T>

@@ -39,7 +39,8 @@ Vec3<T> shadePointLight(const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& V,
   const T distance = length(toLight);
   const Vec3<T> L = toLight / distance;
   const SceneVectors<T> sv = computeSceneVectors(N, V, L, model);
-  const Vec3<T> lightIn = light.color * (light.intensity * pointLightAttenuation(distance, light.range));
+  const Vec3<T> lightIn =
+      light.color * (light.intensity * pointLightAttenuation(distance, light.range));
   return computeDirect(sv, mat, lightIn, model);
 }
 

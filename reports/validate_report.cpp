@@ -38,7 +38,9 @@ json number(double x) {
 
 }  // namespace
 
-std::string pbrcheckVersion() { return std::string(kPbrcheckVersion) + " (" + kPbrcheckCommit + ")"; }
+std::string pbrcheckVersion() {
+  return std::string(kPbrcheckVersion) + " (" + kPbrcheckCommit + ")";
+}
 
 int ValidateRun::mutantsCaught() const {
   int n = 0;
@@ -116,12 +118,16 @@ json toJson(const ValidateRun& run) {
                           {"caught_by", m.caught_by},
                           {"failures", m.failures},
                           {"max_error_over_tolerance", number(m.max_bound_ratio)}});
-    doc["mutants"] = {{"total", run.mutants.size()}, {"caught", run.mutantsCaught()}, {"list", list}};
+    doc["mutants"] = {
+        {"total", run.mutants.size()}, {"caught", run.mutantsCaught()}, {"list", list}};
   }
   json messages = json::array();
   for (const auto& d : run.debug_messages)
-    messages.push_back(json{{"source", d.source}, {"type", d.type}, {"severity", d.severity},
-                            {"id", d.id}, {"message", d.text}});
+    messages.push_back(json{{"source", d.source},
+                            {"type", d.type},
+                            {"severity", d.severity},
+                            {"id", d.id},
+                            {"message", d.text}});
   doc["gl_debug_messages"] = messages;
   return doc;
 }
@@ -130,8 +136,8 @@ void printTermTable(std::ostream& out, const check::BrdfComparison& c) {
   char line[256];
   out << "err/tol: largest |gpu - ref| / tolerance (pass below 1); unbounded: values whose fp32 "
          "bound is infinite (ill-conditioned: only NaN/Inf are checked there)\n";
-  std::snprintf(line, sizeof line, "%-10s %9s %9s %9s %10s %11s %11s %9s %9s %7s  %s\n",
-                "term", "values", "max rel", "p99 rel", "max ULP", "NaN/Inf gpu", "NaN/Inf ref",
+  std::snprintf(line, sizeof line, "%-10s %9s %9s %9s %10s %11s %11s %9s %9s %7s  %s\n", "term",
+                "values", "max rel", "p99 rel", "max ULP", "NaN/Inf gpu", "NaN/Inf ref",
                 "unbounded", "err/tol", "fails", "verdict");
   out << line;
   for (const auto& t : c.terms) {

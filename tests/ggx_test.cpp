@@ -26,12 +26,13 @@ TEST_P(GgxNormalization, ProjectedAreaIntegratesToOne) {
   const double roughness = GetParam();
   const BrdfModel model = unclamped();
   // 2 pi int_0^{pi/2} D(cos t) cos t sin t dt; the peak at t = 0 is resolved by the adaptive rule.
-  const double integral = 2.0 * kPi * test::integrate(
-                                          [&](double t) {
-                                            return D_GGX(std::cos(t), roughness, model) *
-                                                   std::cos(t) * std::sin(t);
-                                          },
-                                          0.0, kPi / 2.0, 1e-12);
+  const double integral =
+      2.0 * kPi *
+      test::integrate(
+          [&](double t) {
+            return D_GGX(std::cos(t), roughness, model) * std::cos(t) * std::sin(t);
+          },
+          0.0, kPi / 2.0, 1e-12);
   EXPECT_NEAR(integral, 1.0, 1e-6) << "roughness " << roughness;
 }
 
@@ -50,7 +51,8 @@ TEST(Ggx, PeakValueIsOneOverPiAlphaSquared) {
 
 // At roughness 1 (alpha = 1) GGX is the uniform distribution of projected area, 1/pi.
 TEST(Ggx, RoughnessOneIsConstant) {
-  for (double NoH : {0.0, 0.2, 0.5, 0.9, 1.0}) EXPECT_DOUBLE_EQ(D_GGX(NoH, 1.0, unclamped()), 1 / kPi);
+  for (double NoH : {0.0, 0.2, 0.5, 0.9, 1.0})
+    EXPECT_DOUBLE_EQ(D_GGX(NoH, 1.0, unclamped()), 1 / kPi);
 }
 
 // D decreases away from the normal for every roughness below 1.

@@ -12,8 +12,8 @@ namespace {
 using G = GlslFloat;
 
 TEST(GlslFloat, LiteralsCarryTheirRoundingToFloat) {
-  EXPECT_EQ(G(0.5).bound, 0.0);                                     // a float exactly
-  EXPECT_EQ(G(0.04).bound, std::abs(double(0.04f) - 0.04));         // not a float
+  EXPECT_EQ(G(0.5).bound, 0.0);                              // a float exactly
+  EXPECT_EQ(G(0.04).bound, std::abs(double(0.04f) - 0.04));  // not a float
   EXPECT_EQ(G(kPi).bound, std::abs(double(float(kPi)) - kPi));
 }
 

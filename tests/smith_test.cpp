@@ -76,8 +76,7 @@ TEST(Smith, SchlickIblMatchesExactGgxAtAlphaOne) {
   for (double NoX : {0.01, 0.1, 0.5, 0.9, 1.0}) {
     const double tan2 = (1.0 - NoX * NoX) / (NoX * NoX);
     const double exact = 2.0 / (1.0 + std::sqrt(1.0 + tan2));
-    EXPECT_NEAR(G_SchlickGGX(NoX, schlickK(1.0, GeometryModel::kSmithSchlickIbl), m), exact,
-                1e-15);
+    EXPECT_NEAR(G_SchlickGGX(NoX, schlickK(1.0, GeometryModel::kSmithSchlickIbl), m), exact, 1e-15);
   }
 }
 

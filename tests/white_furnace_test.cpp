@@ -42,7 +42,8 @@ double directionalAlbedo(double NoV, double roughness, const BrdfModel& model, i
     }
     if (c >= 1.0) return 0.0;
     const double phi_max = std::acos(std::max(c, -1.0));
-    return 2.0 * w * test::compositeGauss(
+    return 2.0 * w *
+           test::compositeGauss(
                [&](double phi) {
                  const Vec3<double> H{sin_h * std::cos(phi), sin_h * std::sin(phi), cos_h};
                  const double VoH = dot(V, H);

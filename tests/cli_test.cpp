@@ -1,0 +1,139 @@
+// `pbrcheck validate` and `pbrcheck devices` as a user runs them: exit codes 0 (pass), 1 (a check
+// fails), 2 (usage or input error), the messages, and the files written.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "check/sweep.h"
+#include "support/fixtures.h"
+#include "support/run_command.h"
+
+namespace pbrcheck {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runPbrcheck;
+
+const std::string kData = std::string(PBRCHECK_SOURCE_DIR) + "/tests/data/";
+const std::string kFast = " --count 20000";
+
+class Cli : public test::TempDirTest {
+ protected:
+  size_t filesIn() const {
+    return static_cast<size_t>(
+        std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
+};
+
+TEST_F(Cli, ValidatePassesAndPrintsTheTable) {
+  const auto r = runPbrcheck("validate" + kFast);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("GPU: "), std::string::npos);
+  for (const char* term : {"vectors", "D ", "G ", "F ", "specular", "diffuse", "radiance"})
+    EXPECT_NE(r.out.find(term), std::string::npos) << term;
+  EXPECT_NE(r.out.find("Worst value of each term"), std::string::npos);
+  EXPECT_NE(r.out.find("validate: PASS"), std::string::npos);
+}
+
+TEST_F(Cli, JsonResultIsWrittenWhole) {
+  const auto r = runPbrcheck("validate" + kFast + " --json " + path("result.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::slurp(path("result.json")));
+  EXPECT_TRUE(j["pass"].get<bool>());
+  EXPECT_EQ(j["terms"].size(), 10u);
+  EXPECT_EQ(j["sweep"]["count"].get<int>(), 20000);
+  EXPECT_FALSE(j["gpu"]["renderer"].get<std::string>().empty());
+  EXPECT_EQ(filesIn(), 1u) << "no temporary file left behind";
+}
+
+TEST_F(Cli, MutantsAreAllCaught) {
+  const auto r = runPbrcheck("validate --mutants" + kFast);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("Mutation score: 23/23 caught"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("SURVIVED"), std::string::npos);
+}
+
+TEST_F(Cli, UserShaderAgainstItsClaimedModelPassesAndAgainstAnotherFails) {
+  const std::string brdf = " --brdf " + kData + "brdf/filament_style.glsl";
+  EXPECT_EQ(
+      runPbrcheck("validate" + kFast + brdf + " --geometry smith-ggx-height-correlated").exit_code,
+      0);
+  const auto r = runPbrcheck("validate" + kFast + brdf);
+  EXPECT_EQ(r.exit_code, 1) << "a check that fails exits with 1";
+  EXPECT_NE(r.out.find("FAIL"), std::string::npos);
+}
+
+TEST_F(Cli, ShaderThatDoesNotCompileNamesFileAndLine) {
+  const auto r =
+      runPbrcheck("validate --brdf " + kData + "brdf/syntax_error.glsl --json " + path("r.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("syntax_error.glsl:3:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("r.json"))) << "no result file for a failed run";
+}
+
+TEST_F(Cli, MissingEntryPointIsNamed) {
+  const auto r = runPbrcheck("validate --brdf " + kData + "brdf/missing_entry_points.glsl");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing entry points"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("float G_Smith(float NoV, float NoL, float roughness)"), std::string::npos);
+  EXPECT_EQ(r.err.find("D_GGX"), std::string::npos) << "D_GGX is defined";
+}
+
+TEST_F(Cli, BadSweepFileNamesPathAndProblemAndWritesNothing) {
+  std::ofstream(path("sweep.json")) << R"({"count": 100, "roughness": {"max": 2}})";
+  const auto r =
+      runPbrcheck("validate --sweep " + path("sweep.json") + " --json " + path("r.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sweep.json: /roughness/max: value 2 is out of range [0, 1]"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(path("r.json")));
+  EXPECT_EQ(runPbrcheck("validate --sweep " + path("absent.json")).exit_code, 2);
+}
+
+TEST_F(Cli, PrintedSweepIsAValidSweepFile) {
+  const auto r = runPbrcheck("validate --print-sweep");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NO_THROW(check::parseSweep(r.out, "printed"));
+}
+
+TEST_F(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(runPbrcheck("validate --no-such-option").exit_code, 2);
+  EXPECT_EQ(runPbrcheck("").exit_code, 2);
+  EXPECT_EQ(runPbrcheck("validate --geometry cubic").exit_code, 2);
+  EXPECT_EQ(
+      runPbrcheck("validate --brdf " + kData + "brdf/filament_style.glsl --mutants").exit_code, 2);
+  EXPECT_EQ(runPbrcheck("validate --json /nonexistent-folder/r.json").exit_code, 2);
+}
+
+TEST_F(Cli, NoEglGivesOneClearLine) {
+  const auto r = runPbrcheck("validate", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("EGL"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST_F(Cli, OpenGlOlderThanNeededGivesOneClearLine) {
+  const auto r = runPbrcheck("validate", "MESA_GL_VERSION_OVERRIDE=3.3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("OpenGL 4.5 core is needed"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST_F(Cli, UnknownGpuDeviceIsAnInputError) {
+  const auto r = runPbrcheck("validate --gpu-device 99");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no EGL device 99"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, DevicesAreListed) {
+  const auto r = runPbrcheck("devices");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("0: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("surfaceless"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace pbrcheck

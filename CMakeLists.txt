@@ -25,6 +25,11 @@ find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)  # libpcg-cpp-dev, header-only
 
+# Debian's OpenImageIO 2.4 config lists /usr/include/opencv4, which only libopencv-dev provides.
+get_target_property(OIIO_INCLUDES OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER OIIO_INCLUDES EXCLUDE REGEX "/opencv4$")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${OIIO_INCLUDES}")
+
 # The project's own code builds without warnings.
 set(PBRCHECK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
 
@@ -44,12 +49,13 @@ function(pbrcheck_library name)
 endfunction()
 
 # reference/: the double-precision twin of the GLSL, header templates over the scalar type.
-pbrcheck_library(pbrcheck_reference reference/brdf_model.cpp)
+pbrcheck_library(pbrcheck_reference reference/brdf_model.cpp reference/cubemap.cpp
+                 reference/cube_sampling.cpp reference/irradiance.cpp)
 target_link_libraries(pbrcheck_reference PUBLIC glm::glm)
 
 # io/: errors, files written atomically, strict JSON.
-pbrcheck_library(pbrcheck_io io/files.cpp io/json_reader.cpp)
-target_link_libraries(pbrcheck_io PUBLIC nlohmann_json::nlohmann_json)
+pbrcheck_library(pbrcheck_io io/files.cpp io/json_reader.cpp io/image_io.cpp)
+target_link_libraries(pbrcheck_io PUBLIC nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 
 # gpu/: headless OpenGL 4.5 through EGL, shaders with #include.
 pbrcheck_library(pbrcheck_gpu gpu/context.cpp gpu/shader_source.cpp gpu/program.cpp
@@ -57,11 +63,18 @@ pbrcheck_library(pbrcheck_gpu gpu/context.cpp gpu/shader_source.cpp gpu/program.
 target_link_libraries(pbrcheck_gpu PUBLIC PkgConfig::EPOXY pbrcheck_io)
 target_compile_definitions(pbrcheck_gpu PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# ibl/: the GPU bake of image-based lighting (its GLSL beside it), environments.
+pbrcheck_library(pbrcheck_ibl ibl/bake.cpp ibl/bake_output.cpp ibl/sample_sequence.cpp
+                 ibl/environments.cpp)
+add_dependencies(pbrcheck_ibl pbrcheck_version)
+target_link_libraries(pbrcheck_ibl PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io)
+
 # check/: sweeps, the GPU kernels' drivers, error statistics, mutants.
 pbrcheck_library(pbrcheck_check check/sweep.cpp check/term_stats.cpp check/brdf_check.cpp
-                 check/mutation.cpp)
+                 check/mutation.cpp check/ibl_check.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
-target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io TBB::tbb)
+target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_ibl
+                      TBB::tbb)
 
 # reports/: results as JSON and tables.
 pbrcheck_library(pbrcheck_reports reports/validate_report.cpp)
@@ -70,7 +83,7 @@ target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
 
 # cli/: the pbrcheck command.
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
-               cli/devices_command.cpp)
+               cli/bake_command.cpp cli/devices_command.cpp)
 target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(pbrcheck PRIVATE pbrcheck_reports CLI11::CLI11)
 

@@ -31,6 +31,22 @@ struct ValidateOptions {
 void addValidateCommand(CLI::App& app, ValidateOptions& options);
 int runValidate(const ValidateOptions& options);
 
+struct BakeOptions {
+  GpuOptions gpu;
+  std::string environment;  // a file or builtin:NAME
+  std::string output;
+  int size = 256, levels = 5, samples = 1024;
+  std::string lod_mapping = "linear";
+  double fis_k = 4.0;
+  int irradiance_size = 32, irradiance_source_size = 32;
+  int dfg_size = 128, dfg_samples = 1024;
+  std::string dfg_geometry = "smith-schlick-ibl", dfg_form = "single";
+  bool float32 = false;
+  bool quiet = false;
+};
+void addBakeCommand(CLI::App& app, BakeOptions& options);
+int runBake(const BakeOptions& options);
+
 struct DevicesOptions {};
 void addDevicesCommand(CLI::App& app, DevicesOptions& options);
 int runDevices(const DevicesOptions& options);

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
 
   cli::ValidateOptions validate;
   cli::addValidateCommand(app, validate);
+  cli::BakeOptions bake;
+  cli::addBakeCommand(app, bake);
   cli::DevicesOptions devices;
   cli::addDevicesCommand(app, devices);
 
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   try {
     for (CLI::App* sub : app.get_subcommands()) {
       if (sub->get_name() == "validate") return cli::runValidate(validate);
+      if (sub->get_name() == "bake") return cli::runBake(bake);
       if (sub->get_name() == "devices") return cli::runDevices(devices);
     }
   } catch (const InputError& e) {

@@ -53,4 +53,30 @@ class StorageBuffer {
   size_t bytes_ = 0;
 };
 
+// A texture-buffer view of a buffer (texelFetch on a samplerBuffer reads it): the same memory,
+// read through the texture path.
+class TextureBufferView {
+ public:
+  TextureBufferView() = default;
+  TextureBufferView(const StorageBuffer& buffer, GLenum format) {
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &id_);
+    glTextureBuffer(id_, format, buffer.id());
+  }
+  ~TextureBufferView() {
+    if (id_) glDeleteTextures(1, &id_);
+  }
+  TextureBufferView(TextureBufferView&& o) noexcept : id_(o.id_) { o.id_ = 0; }
+  TextureBufferView& operator=(TextureBufferView&& o) noexcept {
+    std::swap(id_, o.id_);
+    return *this;
+  }
+  TextureBufferView(const TextureBufferView&) = delete;
+  TextureBufferView& operator=(const TextureBufferView&) = delete;
+
+  void bindUnit(GLuint unit) const { glBindTextureUnit(unit, id_); }
+
+ private:
+  GLuint id_ = 0;
+};
+
 }  // namespace pbrcheck::gpu

@@ -13,6 +13,12 @@ std::filesystem::path shaderRoot() {
 
 ShaderSource loadProjectShader(const std::string& relative_path, IncludeOptions options) {
   const std::filesystem::path root = shaderRoot();
+  // An override of the kernel itself (a mutant of it) stands in for the file.
+  if (auto it = options.overrides.find(relative_path); it != options.overrides.end()) {
+    const SourceOverride o = it->second;
+    options.include_dirs.insert(options.include_dirs.begin(), root);
+    return loadShaderSourceText(o.display_name, o.text, o.directory, options);
+  }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(root / relative_path, ec))
     throw InputError((root / relative_path).string() +

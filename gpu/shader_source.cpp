@@ -87,6 +87,8 @@ class Assembler {
                            ": #version must be the first line of the top-level shader" +
                            (is_top ? "" : ", not of an included file"));
         out_ << line << "\n";
+        for (const auto& d : options_.defines) out_ << "#define " << d << "\n";
+        if (!options_.defines.empty()) out_ << "#line " << (line_no + 1) << " " << id << "\n";
         seen_code = true;
         continue;
       }

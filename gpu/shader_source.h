@@ -21,6 +21,7 @@ struct SourceOverride {
 struct IncludeOptions {
   std::vector<std::filesystem::path> include_dirs;  // searched after the including file's folder
   std::map<std::string, SourceOverride> overrides;  // include name -> replacement
+  std::vector<std::string> defines;                 // "NAME VALUE", placed after #version
 };
 
 struct ShaderSource {

@@ -167,6 +167,40 @@ inline GlslFloat pow(GlslFloat x, GlslFloat y) {
   return GlslFloat::withBound(v, prop + spec);
 }
 
+// Trigonometric functions: GLSL 4.60 §4.7.1 does not bound them; pbrcheck takes the bounds the
+// Vulkan specification gives for the same GLSL.std.450 instructions ("Precision and Operation of
+// SPIR-V Instructions"): sin and cos 2^-11 absolute on [-pi, pi], asin, acos and atan 4096 ULP.
+inline constexpr double kTrigAbsolute = 0x1p-11;
+inline constexpr double kInverseTrigUlps = 4096.0;
+
+inline GlslFloat acos(GlslFloat x) {
+  const double v = std::acos(x.value);
+  const double lo = std::acos(std::min(1.0, x.value + x.bound));
+  const double hi = std::acos(std::max(-1.0, x.value - x.bound));
+  const double prop = std::max(v - lo, hi - v);
+  return GlslFloat::withBound(v, prop + ulps(kInverseTrigUlps, v + prop));
+}
+
+// atan(y, x) in (-pi, pi]; near the branch cut (x < 0, y = 0) the GPU may land on the other side,
+// which callers that wrap the angle treat as the same point.
+inline GlslFloat atan(GlslFloat y, GlslFloat x) {
+  const double v = std::atan2(y.value, x.value);
+  const double r2 = x.value * x.value + y.value * y.value;
+  const double e = std::max(x.bound, y.bound);
+  const double prop = r2 > 4.0 * e * e
+                          ? (std::abs(x.value) * y.bound + std::abs(y.value) * x.bound) /
+                                (r2 - 2.0 * e * std::sqrt(r2))
+                          : INFINITY;
+  return GlslFloat::withBound(v, prop + ulps(kInverseTrigUlps, std::abs(v) + prop));
+}
+
+inline GlslFloat sin(GlslFloat x) {
+  return GlslFloat::withBound(std::sin(x.value), x.bound + kTrigAbsolute);
+}
+inline GlslFloat cos(GlslFloat x) {
+  return GlslFloat::withBound(std::cos(x.value), x.bound + kTrigAbsolute);
+}
+
 inline bool isfinite(GlslFloat a) { return std::isfinite(a.value); }
 
 }  // namespace pbrcheck::ref

@@ -25,6 +25,10 @@ inline double pow(double x, double y) { return std::pow(x, y); }
 inline double exp2(double x) { return std::exp2(x); }
 inline double log2(double x) { return std::log2(x); }
 inline bool isfinite(double x) { return std::isfinite(x); }
+inline double acos(double x) { return std::acos(x); }
+inline double atan(double y, double x) { return std::atan2(y, x); }
+inline double sin(double x) { return std::sin(x); }
+inline double cos(double x) { return std::cos(x); }
 
 // And for float, so that a test can evaluate the reference in actual fp32 on the CPU.
 inline float abs(float x) { return std::abs(x); }

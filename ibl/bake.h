@@ -1,0 +1,93 @@
+// The IBL bake on the GPU: an equirectangular environment becomes a source radiance pyramid, a
+// GGX-prefiltered pyramid, an irradiance cube and the split-sum DFG table. Every stage is a
+// compute kernel of ibl/bake/ over one environment buffer (ibl/cubemap.glsl), which is read back
+// whole so that each stage can be checked against the reference on its own inputs.
+#pragma once
+
+#include <glm/vec4.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gpu/buffer.h"
+#include "gpu/program.h"
+#include "gpu/shader_source.h"
+#include "io/image_io.h"
+#include "reference/cube_sampling.h"
+#include "reference/dfg.h"
+#include "reference/ibl.h"
+
+namespace pbrcheck::ibl {
+
+struct BakeParams {
+  int size = 256;      // prefiltered level 0 face size (and the source pyramid's)
+  int levels = 5;      // prefiltered levels: 256 .. 16 (Filament's cmgen default)
+  int samples = 1024;  // GGX samples per prefiltered texel
+  ref::LodMapping lod_mapping = ref::LodMapping::kLinear;
+  double fis_k = 4.0;               // FIS bias K (Filament's cmgen; 1 is Krivanek & Colbert's own)
+  int irradiance_size = 32;         // irradiance cube face size
+  int irradiance_source_size = 32;  // the source level convolved for irradiance
+  int dfg_size = 128;               // DFG table: dfg_size x dfg_size
+  int dfg_samples = 1024;
+  ref::DfgGeometry dfg_geometry = ref::DfgGeometry::kSmithSchlickIbl;
+  ref::DfgForm dfg_form = ref::DfgForm::kSingle;
+
+  // Level l of the prefiltered pyramid holds this perceptual roughness (the inverse of the lod
+  // mapping at lod = l): l / (levels - 1), or 1 - sqrt(1 - l / (levels - 1)) for Filament's.
+  double levelRoughness(int level) const;
+  int sourceLevels() const;      // the source pyramid runs down to 1 x 1
+  std::string validate() const;  // empty, or what is wrong
+};
+
+// Where each part lies in the environment buffer (in texels).
+struct BakeLayout {
+  ref::EquirectLayout equirect;
+  std::vector<int64_t> solid_angles;  // per source level: n * n texel solid angles (x)
+  ref::PyramidLayout source, prefiltered, irradiance;
+  ref::Table2DLayout dfg;
+  int64_t table_scratch = 0;  // the prefilter tables as the table kernel writes them
+  int64_t total = 0;
+};
+
+struct StageTiming {
+  std::string stage;
+  double ms = 0.0;
+};
+
+struct BakeResult {
+  BakeParams params;
+  BakeLayout layout;
+  ref::EnvTexels env;                         // the whole buffer after the bake
+  std::vector<glm::vec4> sequence;            // the prefilter sample sequence
+  std::vector<glm::vec4> dfg_sequence;        // the DFG sample sequence
+  std::vector<glm::vec4> raw_tables;          // every level's table before compaction
+  std::vector<glm::vec4> tables;              // compacted (NoL > 0), every level after the other
+  std::vector<int> table_first, table_count;  // per prefiltered level (level 0 has none)
+  std::vector<StageTiming> timings;           // GPU time of each stage (glFinish after each)
+  double total_ms = 0.0;
+
+  ref::IblEnvironment environment() const;  // for shading with the result
+};
+
+class Baker {
+ public:
+  // Compiles the bake kernels; `overrides` replace included files (mutants). ShaderError if a
+  // kernel does not compile.
+  explicit Baker(const BakeParams& params, const gpu::IncludeOptions& overrides = {});
+  BakeResult bake(const Image& equirect);
+
+  // Binds the environment buffer of the last bake, still on the GPU, where ibl/cubemap.glsl
+  // reads and writes it (binding and texture unit PBR_ENV_BINDING), for shading kernels.
+  void bindEnvironment() const;
+
+ private:
+  BakeParams params_;
+  std::map<std::string, gpu::Program> programs_;
+  gpu::StorageBuffer env_, sequence_, tables_;
+  gpu::TextureBufferView env_view_;
+};
+
+BakeLayout bakeLayout(const BakeParams& params, int equirect_width, int equirect_height);
+
+}  // namespace pbrcheck::ibl

@@ -50,8 +50,9 @@ endfunction()
 
 # reference/: the double-precision twin of the GLSL, header templates over the scalar type.
 pbrcheck_library(pbrcheck_reference reference/brdf_model.cpp reference/cubemap.cpp
-                 reference/cube_sampling.cpp reference/irradiance.cpp)
-target_link_libraries(pbrcheck_reference PUBLIC glm::glm)
+                 reference/cube_sampling.cpp reference/irradiance.cpp
+                 reference/environment_integrals.cpp)
+target_link_libraries(pbrcheck_reference PUBLIC glm::glm Boost::headers TBB::tbb)
 
 # io/: errors, files written atomically, strict JSON.
 pbrcheck_library(pbrcheck_io io/files.cpp io/json_reader.cpp io/image_io.cpp)
@@ -71,13 +72,14 @@ target_link_libraries(pbrcheck_ibl PUBLIC pbrcheck_reference pbrcheck_gpu pbrche
 
 # check/: sweeps, the GPU kernels' drivers, error statistics, mutants.
 pbrcheck_library(pbrcheck_check check/sweep.cpp check/term_stats.cpp check/brdf_check.cpp
-                 check/mutation.cpp check/ibl_check.cpp)
+                 check/mutation.cpp check/ibl_check.cpp check/ibl_accuracy.cpp
+                 check/ibl_validation.cpp check/chi2.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
 target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_ibl
                       TBB::tbb)
 
 # reports/: results as JSON and tables.
-pbrcheck_library(pbrcheck_reports reports/validate_report.cpp)
+pbrcheck_library(pbrcheck_reports reports/validate_report.cpp reports/ibl_report.cpp)
 add_dependencies(pbrcheck_reports pbrcheck_version)
 target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
 

@@ -50,6 +50,50 @@ TermAccumulator accumulate(const std::string& term, const std::vector<std::strin
   return total;
 }
 
+// FNV-1a over the bytes of the inputs of a stage.
+struct InputHash {
+  uint64_t h = 1469598103934665603ull;
+  template <class T>
+  InputHash& add(const T* data, size_t count) {
+    const auto* b = reinterpret_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < count * sizeof(T); ++i) h = (h ^ b[i]) * 1099511628211ull;
+    return *this;
+  }
+  InputHash& add(const ref::EnvTexels& env, int64_t first, int64_t count) {
+    return add(env.data() + first, static_cast<size_t>(count));
+  }
+  template <class T>
+  InputHash& value(const T& v) {
+    return add(&v, 1);
+  }
+  std::string key(const std::string& row) const { return row + ":" + std::to_string(h); }
+};
+
+// The reference values of a row, `components` per item, from the cache or computed in parallel.
+template <class F>
+std::vector<G> referenceValues(IblReferenceCache* cache, const std::string& key, int64_t count,
+                               int components, F&& compute) {
+  if (cache)
+    if (auto it = cache->values.find(key); it != cache->values.end()) return it->second;
+  std::vector<G> v(static_cast<size_t>(count * components));
+  tbb::parallel_for(int64_t{0}, count,
+                    [&](int64_t k) { compute(k, &v[static_cast<size_t>(k * components)]); });
+  if (cache) cache->values[key] = v;
+  return v;
+}
+
+void store(G* out, const Vec3<G>& v) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+}
+
+void addRgb(TermAccumulator& acc, int64_t key, const glm::vec4& gpu, const G* ref) {
+  acc.add(key, 0, gpu.x, ref[0]);
+  acc.add(key, 1, gpu.y, ref[1]);
+  acc.add(key, 2, gpu.z, ref[2]);
+}
+
 void addRgb(TermAccumulator& acc, int64_t key, const glm::vec4& gpu, const Vec3<G>& ref) {
   acc.add(key, 0, gpu.x, ref.x);
   acc.add(key, 1, gpu.y, ref.y);
@@ -122,36 +166,60 @@ const IblRow* IblComparison::find(const std::string& term) const {
   return nullptr;
 }
 
-IblComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model) {
+IblComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model,
+                          IblReferenceCache* cache) {
   const ref::EnvTexels& env = b.env;
   const ibl::BakeLayout& L = b.layout;
   const ibl::BakeParams& P = b.params;
+  const int64_t source_texels = L.source.texelCount();
   IblComparison out;
 
   {  // Equirect to cube: level 0 of the source pyramid.
     const int n = P.size;
-    out.rows.push_back(finish(
-        accumulate("cube", kRgb, int64_t{6} * n * n,
-                   [&](int64_t k, TermAccumulator& acc) {
-                     const auto t = levelTexel(k, n);
-                     addRgb(acc, texelKey(0, t.face, t.i, t.j),
-                            env[static_cast<size_t>(L.source.index(0, t.face, t.i, t.j))],
-                            ref::equirectToCubeTexel<G>(env, L.equirect, t.face, t.i, t.j, n));
-                   }),
-        describeTexelKey));
+    const int64_t count = int64_t{6} * n * n;
+    const auto refs = referenceValues(
+        cache,
+        InputHash()
+            .add(env, L.equirect.offset, int64_t{L.equirect.width} * L.equirect.height)
+            .value(n)
+            .key("cube"),
+        count, 3, [&](int64_t k, G* r) {
+          const auto t = levelTexel(k, n);
+          store(r, ref::equirectToCubeTexel<G>(env, L.equirect, t.face, t.i, t.j, n));
+        });
+    out.rows.push_back(
+        finish(accumulate("cube", kRgb, count,
+                          [&](int64_t k, TermAccumulator& acc) {
+                            const auto t = levelTexel(k, n);
+                            addRgb(acc, texelKey(0, t.face, t.i, t.j),
+                                   env[static_cast<size_t>(L.source.index(0, t.face, t.i, t.j))],
+                                   &refs[static_cast<size_t>(3 * k)]);
+                          }),
+               describeTexelKey));
   }
   {  // Downsampling: every level of the source from the GPU's level above.
     TermAccumulator total("downsample", kRgb);
     for (int level = 1; level < L.source.levels; ++level) {
       const int n = L.source.levelSize(level);
-      total.merge(
-          accumulate("downsample", kRgb, int64_t{6} * n * n, [&](int64_t k, TermAccumulator& acc) {
+      const int64_t count = int64_t{6} * n * n;
+      const int64_t above = L.source.levelOffset(level - 1);
+      const auto refs = referenceValues(
+          cache,
+          InputHash()
+              .add(env, above, L.source.levelOffset(level) - above)
+              .value(level)
+              .key("downsample"),
+          count, 3, [&](int64_t k, G* r) {
             const auto t = levelTexel(k, n);
-            addRgb(acc, texelKey(level, t.face, t.i, t.j),
-                   env[static_cast<size_t>(L.source.index(level, t.face, t.i, t.j))],
-                   ref::downsampleTexel<G>(env, L.source, level - 1, t.face, t.i, t.j,
-                                           L.solid_angles[static_cast<size_t>(level - 1)]));
-          }));
+            store(r, ref::downsampleTexel<G>(env, L.source, level - 1, t.face, t.i, t.j,
+                                             L.solid_angles[static_cast<size_t>(level - 1)]));
+          });
+      total.merge(accumulate("downsample", kRgb, count, [&](int64_t k, TermAccumulator& acc) {
+        const auto t = levelTexel(k, n);
+        addRgb(acc, texelKey(level, t.face, t.i, t.j),
+               env[static_cast<size_t>(L.source.index(level, t.face, t.i, t.j))],
+               &refs[static_cast<size_t>(3 * k)]);
+      }));
     }
     out.rows.push_back(finish(total, describeTexelKey));
   }
@@ -163,20 +231,33 @@ IblComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model)
     out.rows.push_back(finish(total, describeTexelKey));
   }
   {  // Prefilter sample tables, before compaction.
-    TermAccumulator total("prefilter-table", {"L.x", "L.y", "L.z", "lod"});
+    const std::vector<std::string> comps = {"L.x", "L.y", "L.z", "lod"};
+    TermAccumulator total("prefilter-table", comps);
     for (int level = 1; level < P.levels; ++level) {
       const G roughness(double(static_cast<float>(P.levelRoughness(level))));
-      total.merge(accumulate("prefilter-table", {"L.x", "L.y", "L.z", "lod"}, P.samples,
-                             [&](int64_t i, TermAccumulator& acc) {
-                               const auto r = ref::prefilterSample(
-                                   ref::sequenceSample<G>(b.sequence[static_cast<size_t>(i)]),
-                                   roughness, G(double(P.samples)), G(double(P.size)),
-                                   G(double(static_cast<float>(P.fis_k))), model);
-                               const glm::vec4& g =
-                                   b.raw_tables[static_cast<size_t>(level * P.samples + i)];
-                               const int64_t key = int64_t{level} << 32 | i;
-                               for (int c = 0; c < 4; ++c) acc.add(key, c, g[c], r[c]);
-                             }));
+      const auto refs =
+          referenceValues(cache,
+                          InputHash()
+                              .add(b.sequence.data(), b.sequence.size())
+                              .value(level)
+                              .value(P.levels)
+                              .value(P.size)
+                              .value(P.fis_k)
+                              .value(static_cast<int>(P.lod_mapping))
+                              .key("table"),
+                          P.samples, 4, [&](int64_t i, G* r) {
+                            const auto s = ref::prefilterSample(
+                                ref::sequenceSample<G>(b.sequence[static_cast<size_t>(i)]),
+                                roughness, G(double(P.samples)), G(double(P.size)),
+                                G(double(static_cast<float>(P.fis_k))), model);
+                            for (int c = 0; c < 4; ++c) r[c] = s[c];
+                          });
+      total.merge(
+          accumulate("prefilter-table", comps, P.samples, [&](int64_t i, TermAccumulator& acc) {
+            const glm::vec4& g = b.raw_tables[static_cast<size_t>(level * P.samples + i)];
+            const int64_t key = int64_t{level} << 32 | i;
+            for (int c = 0; c < 4; ++c) acc.add(key, c, g[c], refs[static_cast<size_t>(4 * i + c)]);
+          }));
     }
     out.rows.push_back(finish(total, [](int64_t key) {
       return "level " + std::to_string(key >> 32) + ", sample " + std::to_string(key & 0xffffffff);
@@ -201,14 +282,26 @@ IblComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model)
     const int first = b.table_first[static_cast<size_t>(level)];
     const int count = b.table_count[static_cast<size_t>(level)];
     const std::string term = "prefiltered-L" + std::to_string(level);
+    const int64_t texels = int64_t{6} * n * n;
+    const auto refs = referenceValues(
+        cache,
+        InputHash()
+            .add(env, L.source.offset, source_texels)
+            .add(b.tables.data() + first, static_cast<size_t>(count))
+            .value(level)
+            .key(term),
+        texels, 3, [&](int64_t k, G* r) {
+          const auto t = levelTexel(k, n);
+          store(r, ref::prefilterRadiance(env, L.source, texelDirection(t.face, t.i, t.j, n),
+                                          b.tables, first, count));
+        });
     out.rows.push_back(finish(
-        accumulate(term, kRgb, int64_t{6} * n * n,
+        accumulate(term, kRgb, texels,
                    [&](int64_t k, TermAccumulator& acc) {
                      const auto t = levelTexel(k, n);
-                     const Vec3<G> N = texelDirection(t.face, t.i, t.j, n);
                      addRgb(acc, texelKey(level, t.face, t.i, t.j),
                             env[static_cast<size_t>(L.prefiltered.index(level, t.face, t.i, t.j))],
-                            ref::prefilterRadiance(env, L.source, N, b.tables, first, count));
+                            &refs[static_cast<size_t>(3 * k)]);
                    }),
         describeTexelKey));
   }
@@ -216,32 +309,59 @@ IblComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model)
     const int n = P.irradiance_size;
     const int q = std::countr_zero(static_cast<unsigned>(P.size)) -
                   std::countr_zero(static_cast<unsigned>(P.irradiance_source_size));
+    const int64_t texels = int64_t{6} * n * n;
+    const int64_t solid = L.solid_angles[static_cast<size_t>(q)];
+    const int sn = L.source.levelSize(q);
+    const auto refs = referenceValues(
+        cache,
+        InputHash()
+            .add(env, L.source.offset, source_texels)
+            .add(env, solid, int64_t{sn} * sn)
+            .value(n)
+            .value(q)
+            .key("irradiance"),
+        texels, 3, [&](int64_t k, G* r) {
+          const auto t = levelTexel(k, n);
+          store(r, ref::irradianceOverPi(env, L.source, q, texelDirection(t.face, t.i, t.j, n),
+                                         solid));
+        });
     out.rows.push_back(finish(
-        accumulate("irradiance", kRgb, int64_t{6} * n * n,
+        accumulate("irradiance", kRgb, texels,
                    [&](int64_t k, TermAccumulator& acc) {
                      const auto t = levelTexel(k, n);
-                     const Vec3<G> N = texelDirection(t.face, t.i, t.j, n);
                      addRgb(acc, texelKey(0, t.face, t.i, t.j),
                             env[static_cast<size_t>(L.irradiance.index(0, t.face, t.i, t.j))],
-                            ref::irradianceOverPi(env, L.source, q, N,
-                                                  L.solid_angles[static_cast<size_t>(q)]));
+                            &refs[static_cast<size_t>(3 * k)]);
                    }),
         describeTexelKey));
   }
   {  // The DFG table.
     const int w = L.dfg.width, h = L.dfg.height;
+    const bool ms = P.dfg_form == ref::DfgForm::kMultiscatter;
+    const auto refs =
+        referenceValues(cache,
+                        InputHash()
+                            .add(b.dfg_sequence.data(), b.dfg_sequence.size())
+                            .value(w)
+                            .value(h)
+                            .value(static_cast<int>(P.dfg_geometry))
+                            .value(ms)
+                            .key("dfg"),
+                        int64_t{w} * h, 2, [&](int64_t k, G* r) {
+                          const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
+                          const G NoV = (G(double(x)) + G(0.5)) / G(double(w));
+                          const G roughness = (G(double(y)) + G(0.5)) / G(double(h));
+                          const auto AB = ref::integrateDFG(NoV, roughness, b.dfg_sequence,
+                                                            P.dfg_samples, P.dfg_geometry, model);
+                          r[0] = ms ? AB.y : AB.x;
+                          r[1] = ms ? AB.x + AB.y : AB.y;
+                        });
     out.rows.push_back(
         finish(accumulate("dfg", {"x", "y"}, int64_t{w} * h,
                           [&](int64_t k, TermAccumulator& acc) {
-                            const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
-                            const G NoV = (G(double(x)) + G(0.5)) / G(double(w));
-                            const G roughness = (G(double(y)) + G(0.5)) / G(double(h));
-                            const auto AB = ref::integrateDFG(NoV, roughness, b.dfg_sequence,
-                                                              P.dfg_samples, P.dfg_geometry, model);
-                            const bool ms = P.dfg_form == ref::DfgForm::kMultiscatter;
                             const glm::vec4& g = env[static_cast<size_t>(L.dfg.offset + k)];
-                            acc.add(k, 0, g.x, ms ? AB.y : AB.x);
-                            acc.add(k, 1, g.y, ms ? AB.x + AB.y : AB.y);
+                            acc.add(k, 0, g.x, refs[static_cast<size_t>(2 * k)]);
+                            acc.add(k, 1, g.y, refs[static_cast<size_t>(2 * k + 1)]);
                           }),
                [w](int64_t k) {
                  const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,10 +28,17 @@ struct IblComparison {
   const IblRow* find(const std::string& term) const;
 };
 
+// Reference values of the bake's stages, kept by a hash of each stage's inputs: a mutant that
+// leaves a stage's inputs unchanged reuses its reference (the expensive part of the check).
+struct IblReferenceCache {
+  std::map<std::string, std::vector<ref::GlslFloat>> values;
+};
+
 // Rows: cube (equirect to cube, level 0), downsample, borders (every border texel of every
 // pyramid), prefilter-table, prefiltered-L0 (a copy of the source) and one row per further level,
 // irradiance, dfg.
-IblComparison compareBake(const ibl::BakeResult& bake, const ref::BrdfModel& model);
+IblComparison compareBake(const ibl::BakeResult& bake, const ref::BrdfModel& model,
+                          IblReferenceCache* cache = nullptr);
 
 // What the lookup kernel writes per configuration (check/kernels/ibl_terms.comp).
 struct IblGpuResult {

@@ -4,6 +4,7 @@
 
 #include "gpu/shader_library.h"
 #include "io/error.h"
+#include "io/files.h"
 #include "io/json_reader.h"
 
 namespace pbrcheck::check {
@@ -19,9 +20,9 @@ MutantSet loadMutants(const std::filesystem::path& file) {
   const JsonReader list = r["mutants"];
   for (size_t i = 0; i < list.arraySize(); ++i) {
     const JsonReader m = list.at(i);
-    m.requireObject({"id", "description", "find", "replace"});
+    m.requireObject({"id", "description", "find", "replace", "file"});
     Mutant mutant{m["id"].string(), m["description"].string(), m["find"].string(),
-                  m["replace"].string()};
+                  m["replace"].string(), m.has("file") ? m["file"].string() : set.target};
     if (mutant.find.empty()) m["find"].fail("must not be empty");
     for (const auto& other : set.mutants)
       if (other.id == mutant.id) m["id"].fail("duplicate mutant id \"" + mutant.id + "\"");
@@ -44,6 +45,16 @@ BrdfUnderTest applyMutant(const BrdfUnderTest& base, const Mutant& mutant) {
   m.text.replace(at, mutant.find.size(), mutant.replace);
   m.display_name = base.display_name + " [mutant " + mutant.id + "]";
   return m;
+}
+
+gpu::IncludeOptions mutantOverride(const Mutant& mutant) {
+  const auto root = gpu::shaderRoot();
+  const BrdfUnderTest base{mutant.file, readTextFile(root / mutant.file),
+                           (root / mutant.file).parent_path()};
+  const BrdfUnderTest mutated = applyMutant(base, mutant);
+  gpu::IncludeOptions options;
+  options.overrides[mutant.file] = {mutated.display_name, mutated.text, mutated.directory};
+  return options;
 }
 
 MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const SweepSpec& sweep,

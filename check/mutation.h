@@ -12,6 +12,7 @@ namespace pbrcheck::check {
 
 struct Mutant {
   std::string id, description, find, replace;
+  std::string file;  // the project file it changes ("brdf/brdf.glsl", "ibl/dfg.glsl", ...)
 };
 
 struct MutantSet {
@@ -25,6 +26,9 @@ std::filesystem::path shippedMutantsFile();  // brdf/mutants.json
 
 // `base` with the mutation applied; InputError unless `find` occurs exactly once.
 BrdfUnderTest applyMutant(const BrdfUnderTest& base, const Mutant& mutant);
+
+// The include override that puts the mutant of a project file in its place.
+gpu::IncludeOptions mutantOverride(const Mutant& mutant);
 
 struct MutantOutcome {
   Mutant mutant;

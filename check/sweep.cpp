@@ -154,6 +154,7 @@ SweepSpec defaultSweep() {
   s.roughness = {0.0, 1.0, 0.3, 1e-4, 0.1, {0.0, 0.045, 0.5, 1.0}, 0.05};
   s.metalness = {0.0, 1.0, 0.0, 1e-4, 0.1, {0.0, 1.0}, 0.5};
   s.base_color = {0.0, 1.0, 0.0, 1e-4, 0.1, {0.0, 1.0}, 0.1};
+  s.ambient_occlusion = {0.0, 1.0, 0.0, 1e-4, 0.1, {1.0}, 0.3};
   s.light_distance = {1e-3, 30.0, 1.0, 1e-3, 30.0, {}, 0.0};  // log-uniform
   s.light_range = {0.5, 20.0, 0.0, 1e-4, 0.1, {}, 0.0};
   s.light_intensity = {1e-2, 1e3, 1.0, 1e-2, 1e3, {}, 0.0};  // log-uniform
@@ -166,6 +167,7 @@ std::string toJson(const SweepSpec& s) {
          {"roughness", toJson(s.roughness)},
          {"metalness", toJson(s.metalness)},
          {"base_color", toJson(s.base_color)},
+         {"ambient_occlusion", toJson(s.ambient_occlusion)},
          {"directions",
           {{"grazing_fraction", s.directions.grazing_fraction},
            {"grazing_max", s.directions.grazing_max},
@@ -185,14 +187,16 @@ std::string defaultSweepJson() { return toJson(defaultSweep()); }
 SweepSpec parseSweep(const std::string& text, const std::string& file) {
   const json j = parseJson(text, file);
   const JsonReader r(j, file);
-  r.requireObject({"seed", "count", "roughness", "metalness", "base_color", "directions", "light",
-                   "position_extent"});
+  r.requireObject({"seed", "count", "roughness", "metalness", "base_color", "ambient_occlusion",
+                   "directions", "light", "position_extent"});
   SweepSpec s = defaultSweep();
   if (auto v = r.optional("seed")) s.seed = static_cast<uint64_t>(v->integer(0, INT64_MAX));
   if (auto v = r.optional("count")) s.count = v->integer(1, 100'000'000);
   if (auto v = r.optional("roughness")) s.roughness = readScalar(*v, s.roughness, 0.0, 1.0);
   if (auto v = r.optional("metalness")) s.metalness = readScalar(*v, s.metalness, 0.0, 1.0);
   if (auto v = r.optional("base_color")) s.base_color = readScalar(*v, s.base_color, 0.0, 1.0);
+  if (auto v = r.optional("ambient_occlusion"))
+    s.ambient_occlusion = readScalar(*v, s.ambient_occlusion, 0.0, 1.0);
   if (auto d = r.optional("directions")) {
     d->requireObject({"grazing_fraction", "grazing_max", "light_below_fraction",
                       "view_below_fraction", "special_fraction"});
@@ -247,7 +251,8 @@ BrdfSample generateSample(const SweepSpec& spec, int64_t index) {
     const glm::dvec3 color{draw(spec.base_color, rng), draw(spec.base_color, rng),
                            draw(spec.base_color, rng)};
     s.color_roughness = toFloat4(color, draw(spec.roughness, rng));
-    s.material = {static_cast<float>(draw(spec.metalness, rng)), 1.0f, 1.0f, 0.0f};
+    s.material = {static_cast<float>(draw(spec.metalness, rng)),
+                  static_cast<float>(draw(spec.ambient_occlusion, rng)), 1.0f, 0.0f};
     const double e = spec.position_extent;
     const glm::dvec3 P{rng.uniform(-e, e), rng.uniform(-e, e), rng.uniform(-e, e)};
     s.P = toFloat4(P);

@@ -35,7 +35,8 @@ struct DirectionSpec {
 struct SweepSpec {
   uint64_t seed = 20261213;
   int64_t count = 100000;  // configurations; every term is evaluated on each
-  ScalarSpec roughness, metalness, base_color, light_distance, light_range, light_intensity;
+  ScalarSpec roughness, metalness, base_color, ambient_occlusion, light_distance, light_range,
+      light_intensity;
   DirectionSpec directions;
   double position_extent = 10.0;  // P uniform in [-extent, extent]^3
 };

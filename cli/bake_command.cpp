@@ -31,8 +31,9 @@ void addBakeCommand(CLI::App& app, BakeOptions& o) {
                   "Filtered importance sampling bias K: lod += 0.5 log2(K) (default 4; 1 for "
                   "Krivanek & Colbert's own)");
   sub->add_option("--irradiance-size", o.irradiance_size, "Irradiance face size (default 32)");
-  sub->add_option("--irradiance-source-size", o.irradiance_source_size,
-                  "Face size of the source level convolved for irradiance (default 32)");
+  sub->add_option(
+      "--irradiance-source-size", o.irradiance_source_size,
+      "Face size of the source level convolved for irradiance (default 64, at most 64)");
   sub->add_option("--dfg-size", o.dfg_size, "DFG table size (default 128)");
   sub->add_option("--dfg-samples", o.dfg_samples, "GGX samples per DFG texel (default 1024)");
   sub->add_option("--dfg-geometry", o.dfg_geometry,

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "reports/validate_report.h"
 
@@ -26,6 +27,9 @@ struct ValidateOptions {
   bool print_sweep = false;
   std::string geometry, diffuse;
   std::optional<double> min_roughness, min_NoV;
+  bool no_ibl = false;
+  std::vector<std::string> ibl_environments;
+  bool long_run = false;
   bool quiet = false;
 };
 void addValidateCommand(CLI::App& app, ValidateOptions& options);
@@ -38,7 +42,7 @@ struct BakeOptions {
   int size = 256, levels = 5, samples = 1024;
   std::string lod_mapping = "linear";
   double fis_k = 4.0;
-  int irradiance_size = 32, irradiance_source_size = 32;
+  int irradiance_size = 32, irradiance_source_size = 64;
   int dfg_size = 128, dfg_samples = 1024;
   std::string dfg_geometry = "smith-schlick-ibl", dfg_form = "single";
   bool float32 = false;

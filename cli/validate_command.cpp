@@ -8,8 +8,10 @@
 #include "check/sweep.h"
 #include "cli/commands.h"
 #include "gpu/context.h"
+#include "ibl/environments.h"
 #include "io/error.h"
 #include "io/files.h"
+#include "reports/ibl_report.h"
 
 namespace pbrcheck::cli {
 namespace {
@@ -82,6 +84,14 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--min-nov", o.min_NoV, "NoV clamp in the reference (default 1e-4)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_flag("--no-ibl", o.no_ibl, "Leave out the image-based lighting checks");
+  sub->add_option("--ibl-env", o.ibl_environments,
+                  "Environment of the IBL checks (repeatable): a .hdr/.exr file or builtin:NAME; "
+                  "default builtin:sky and builtin:studio")
+      ->take_all();
+  sub->add_flag("--long", o.long_run,
+                "The long sweeps: 10^7 BRDF configurations, the IBL equivalence at 64^2 with "
+                "10^5 lookups, accuracy on every built-in environment");
   sub->add_flag("--quiet", o.quiet, "Print the verdict only");
 }
 
@@ -107,6 +117,22 @@ int runValidate(const ValidateOptions& o) {
     for (const auto& m : mutants->mutants) check::applyMutant(brdf, m);  // each applies once
   }
   checkOutputPath(o.json_file, "--json");
+  check::IblValidationOptions ibl_options;
+  if (o.long_run) {
+    if (!o.count) sweep.count = 10'000'000;
+    ibl_options.equivalence_bake.size = 64;
+    ibl_options.lookup_samples = 100000;
+    ibl_options.accuracy.texels_per_axis = 9;
+    ibl_options.accuracy_environments = {"builtin:sky", "builtin:studio", "builtin:gradient"};
+  }
+  if (!o.ibl_environments.empty()) {
+    for (const auto& spec : o.ibl_environments)
+      if (spec.rfind("builtin:", 0) != 0) ibl::loadEnvironment(spec);  // a bad file: exit 2 now
+    ibl_options.equivalence_environments = o.ibl_environments;
+    ibl_options.accuracy_environments = o.ibl_environments;
+    ibl_options.split_sum_environments = o.ibl_environments;
+  }
+  ibl_options.mutants = o.mutants && o.brdf_file.empty();
 
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
   reports::ValidateRun run;
@@ -154,6 +180,24 @@ int runValidate(const ValidateOptions& o) {
       out << "\n";
     }
   }
+  if (!o.no_ibl) {
+    run.ran_ibl = true;
+    run.ibl = check::validateIbl(ibl_options, model, [&](const std::string& m) {
+      if (!o.quiet) out << "... " << m << "\n" << std::flush;
+    });
+    if (!o.quiet) {
+      out << "\n";
+      reports::printIblEquivalence(out, run.ibl);
+      out << "\n";
+      reports::printIblAccuracy(out, run.ibl);
+      out << "\n";
+      if (!run.ibl.mutants.empty()) {
+        out << "IBL mutants (on " << ibl_options.equivalence_environments.front() << "):\n";
+        reports::printMutationTable(out, run.ibl.mutants);
+        out << "\n";
+      }
+    }
+  }
   run.debug_messages = ctx->takeDebugMessages();
 
   if (!o.json_file.empty()) writeFileAtomic(o.json_file, reports::toJson(run).dump(2) + "\n");
@@ -163,9 +207,22 @@ int runValidate(const ValidateOptions& o) {
   std::snprintf(line, sizeof line, "validate: %s (BRDF %.2f s", pass ? "PASS" : "FAIL",
                 run.seconds_brdf);
   out << line;
+  if (run.ran_ibl) {
+    std::snprintf(line, sizeof line, ", IBL %.1f s: equivalence %s, accuracy %s", run.ibl.seconds,
+                  run.ibl.equivalencePass() ? "pass" : "FAIL",
+                  run.ibl.accuracyPass() ? "pass" : "FAIL");
+    out << line;
+  }
   if (mutants) {
-    std::snprintf(line, sizeof line, ", %d/%zu mutants caught in %.2f s", run.mutantsCaught(),
+    std::snprintf(line, sizeof line, ", %d/%zu BRDF mutants caught in %.2f s", run.mutantsCaught(),
                   run.mutants.size(), run.seconds_mutants);
+    out << line;
+  }
+  if (!run.ibl.mutants.empty()) {
+    int caught = 0;
+    for (const auto& m : run.ibl.mutants) caught += m.caught ? 1 : 0;
+    std::snprintf(line, sizeof line, ", %d/%zu IBL mutants caught in %.1f s", caught,
+                  run.ibl.mutants.size(), run.ibl.seconds_mutants);
     out << line;
   }
   out << ")\n";

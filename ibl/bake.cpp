@@ -68,11 +68,16 @@ std::string BakeParams::validate() const {
   if (levels < 1 || (size >> (levels - 1)) < 1)
     return "levels must be in [1, " + std::to_string(sourceLevels()) + "] for size " +
            std::to_string(size);
-  if (samples < 1 || samples > 65536) return "samples must be in [1, 65536]";
-  if (dfg_samples < 1 || dfg_samples > 65536) return "DFG samples must be in [1, 65536]";
+  if (samples < 1 || samples > kMaxShaderLoopIterations)
+    return "samples must be in [1, " + std::to_string(kMaxShaderLoopIterations) + "]";
+  if (dfg_samples < 1 || dfg_samples > kMaxShaderLoopIterations)
+    return "DFG samples must be in [1, " + std::to_string(kMaxShaderLoopIterations) + "]";
   if (dfg_size < 2 || dfg_size > 4096) return "DFG size must be in [2, 4096]";
   if (!isPowerOfTwo(irradiance_source_size) || irradiance_source_size > size)
     return "the irradiance source size must be a power of two no larger than size";
+  if (6 * irradiance_source_size * irradiance_source_size > kMaxShaderLoopIterations)
+    return "the irradiance source size must be at most 64: the convolution loops over its 6 n^2 "
+           "texels, and llvmpipe ends a loop after 65535 iterations";
   if (irradiance_size < 1 || irradiance_size > 512) return "irradiance size must be in [1, 512]";
   if (!(fis_k >= 1.0) || fis_k > 1e6) return "the FIS bias K must be in [1, 1e6]";
   return "";

@@ -20,6 +20,11 @@
 
 namespace pbrcheck::ibl {
 
+// llvmpipe ends any shader loop after 65535 iterations, counted over the whole invocation
+// (gallivm's loop limiter does not reset a nested loop's count between outer iterations), so
+// that every loop of the bake kernels stays below this.
+inline constexpr int kMaxShaderLoopIterations = 65535;
+
 struct BakeParams {
   int size = 256;      // prefiltered level 0 face size (and the source pyramid's)
   int levels = 5;      // prefiltered levels: 256 .. 16 (Filament's cmgen default)
@@ -27,7 +32,7 @@ struct BakeParams {
   ref::LodMapping lod_mapping = ref::LodMapping::kLinear;
   double fis_k = 4.0;               // FIS bias K (Filament's cmgen; 1 is Krivanek & Colbert's own)
   int irradiance_size = 32;         // irradiance cube face size
-  int irradiance_source_size = 32;  // the source level convolved for irradiance
+  int irradiance_source_size = 64;  // the source level convolved for irradiance
   int dfg_size = 128;               // DFG table: dfg_size x dfg_size
   int dfg_samples = 1024;
   ref::DfgGeometry dfg_geometry = ref::DfgGeometry::kSmithSchlickIbl;

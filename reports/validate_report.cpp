@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "reports/ibl_report.h"
 #include "reports/version.h"
 
 namespace pbrcheck::reports {
@@ -50,6 +51,7 @@ int ValidateRun::mutantsCaught() const {
 
 bool ValidateRun::pass() const {
   if (!comparison.pass()) return false;
+  if (ran_ibl && !ibl.pass()) return false;
   for (const auto& m : mutants)
     if (!m.caught || !m.compiled) return false;
   return true;
@@ -121,6 +123,7 @@ json toJson(const ValidateRun& run) {
     doc["mutants"] = {
         {"total", run.mutants.size()}, {"caught", run.mutantsCaught()}, {"list", list}};
   }
+  if (run.ran_ibl) doc["ibl"] = toJson(run.ibl);
   json messages = json::array();
   for (const auto& d : run.debug_messages)
     messages.push_back(json{{"source", d.source},

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "check/brdf_check.h"
+#include "check/ibl_validation.h"
 #include "check/mutation.h"
 #include "check/sweep.h"
 #include "gpu/context.h"
@@ -24,11 +25,13 @@ struct ValidateRun {
   check::BrdfComparison comparison;
   bool ran_mutants = false;
   std::vector<check::MutantOutcome> mutants;
+  bool ran_ibl = false;
+  check::IblValidation ibl;
   std::vector<gpu::DebugMessage> debug_messages;
   double seconds_brdf = 0.0, seconds_mutants = 0.0;  // wall time (left out of determinism)
 
   int mutantsCaught() const;
-  bool pass() const;  // every term passes and, where run, every mutant is caught
+  bool pass() const;  // every check passes and, where run, every mutant is caught
 };
 
 nlohmann::json toJson(const ValidateRun& run);

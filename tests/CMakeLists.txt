@@ -21,6 +21,7 @@ pbrcheck_test(term_stats_test term_stats_test.cpp)
 pbrcheck_test(brdf_equivalence_test brdf_equivalence_test.cpp)
 pbrcheck_test(mutation_test mutation_test.cpp)
 pbrcheck_test(image_io_test image_io_test.cpp)
+pbrcheck_test(chi2_test chi2_test.cpp)
 pbrcheck_test(cli_test cli_test.cpp)
 add_dependencies(cli_test pbrcheck)
 

@@ -63,6 +63,36 @@ bool IblValidation::pass() const {
   return true;
 }
 
+MutantOutcome runIblMutant(const Mutant& m, const Image& environment, const ibl::BakeParams& params,
+                           const std::vector<BrdfSample>& samples, IblReferenceCache& cache,
+                           const ref::BrdfModel& model) {
+  MutantOutcome out;
+  out.mutant = m;
+  const gpu::IncludeOptions overrides = mutantOverride(m);
+  try {
+    ibl::Baker baker(params, overrides);
+    IblLookupKernel kernel(overrides);
+    const ibl::BakeResult bake = baker.bake(environment);
+    IblEquivalence eq;
+    eq.bake = compareBake(bake, model, &cache);
+    eq.lookups =
+        compareLookups(samples, kernel.run(samples, bake, baker, false), bake, false, model);
+    eq.lookups_compensated = compensatedRows(
+        compareLookups(samples, kernel.run(samples, bake, baker, true), bake, true, model));
+    for (const auto* c : {&eq.bake, &eq.lookups, &eq.lookups_compensated})
+      for (const auto& r : c->rows) {
+        if (!r.stats.pass()) out.caught_by.push_back(r.stats.term);
+        out.failures += r.stats.failures;
+        out.max_bound_ratio = std::max(out.max_bound_ratio, r.stats.max_bound_ratio);
+      }
+    out.caught = !out.caught_by.empty();
+  } catch (const gpu::ShaderError& e) {
+    out.compiled = false;
+    out.compile_log = e.what();
+  }
+  return out;
+}
+
 IblValidation validateIbl(const IblValidationOptions& o, const ref::BrdfModel& model,
                           const std::function<void(const std::string&)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -162,31 +192,7 @@ IblValidation validateIbl(const IblValidationOptions& o, const ref::BrdfModel& m
     const std::string& spec = o.equivalence_environments.front();
     for (const auto& m : loadMutants(shippedIblMutantsFile()).mutants) {
       say("IBL mutant " + m.id);
-      MutantOutcome out;
-      out.mutant = m;
-      const gpu::IncludeOptions overrides = mutantOverride(m);
-      try {
-        ibl::Baker baker(o.equivalence_bake, overrides);
-        IblLookupKernel kernel(overrides);
-        const ibl::BakeResult bake = baker.bake(image(spec));
-        IblEquivalence eq;
-        eq.bake = compareBake(bake, model, &cache);
-        eq.lookups =
-            compareLookups(samples, kernel.run(samples, bake, baker, false), bake, false, model);
-        eq.lookups_compensated = compensatedRows(
-            compareLookups(samples, kernel.run(samples, bake, baker, true), bake, true, model));
-        for (const auto* c : {&eq.bake, &eq.lookups, &eq.lookups_compensated})
-          for (const auto& r : c->rows) {
-            if (!r.stats.pass()) out.caught_by.push_back(r.stats.term);
-            out.failures += r.stats.failures;
-            out.max_bound_ratio = std::max(out.max_bound_ratio, r.stats.max_bound_ratio);
-          }
-        out.caught = !out.caught_by.empty();
-      } catch (const gpu::ShaderError& e) {
-        out.compiled = false;
-        out.compile_log = e.what();
-      }
-      v.mutants.push_back(std::move(out));
+      v.mutants.push_back(runIblMutant(m, image(spec), o.equivalence_bake, samples, cache, model));
     }
     v.seconds_mutants = secondsSince(t1);
   }

@@ -65,4 +65,10 @@ IblValidation validateIbl(const IblValidationOptions& options, const ref::BrdfMo
 
 std::filesystem::path shippedIblMutantsFile();  // ibl/mutants.json
 
+// One IBL mutant: the bake and the lookups with the mutated file, against the reference (from
+// `cache` where the stage's inputs are unchanged). Caught when any row fails.
+MutantOutcome runIblMutant(const Mutant& mutant, const Image& environment,
+                           const ibl::BakeParams& bake, const std::vector<BrdfSample>& samples,
+                           IblReferenceCache& cache, const ref::BrdfModel& model);
+
 }  // namespace pbrcheck::check

@@ -39,7 +39,7 @@ glm::dvec3 specularTruth(const EquirectPixels& env, const glm::dvec3& N, const g
 
 // The converged DFG (A, B) by deterministic quadrature over the half vector (the GGX inverse
 // CDF in u = 1 - w^2 and the exact range of phi where l is above the horizon; composite
-// 16-point Gauss-Legendre with `panels` panels per axis). Converges to 1e-7 at panels = 8.
+// 16-point Gauss-Legendre with `panels` panels per axis): 8 and 16 panels agree to 2e-5.
 glm::dvec2 dfgQuadrature(double NoV, double roughness, DfgGeometry geometry, const BrdfModel& model,
                          int panels = 8);
 

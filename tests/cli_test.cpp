@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 using test::runPbrcheck;
 
 const std::string kData = std::string(PBRCHECK_SOURCE_DIR) + "/tests/data/";
-const std::string kFast = " --count 20000";
+const std::string kFast = " --count 20000 --no-ibl";
 
 class Cli : public test::TempDirTest {
  protected:

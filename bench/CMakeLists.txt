@@ -2,3 +2,7 @@
 add_executable(bench_brdf_terms bench_brdf_terms.cpp)
 target_compile_options(bench_brdf_terms PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(bench_brdf_terms PRIVATE pbrcheck_check benchmark::benchmark)
+
+add_executable(bench_ibl bench_ibl.cpp)
+target_compile_options(bench_ibl PRIVATE ${PBRCHECK_WARNINGS})
+target_link_libraries(bench_ibl PRIVATE pbrcheck_ibl benchmark::benchmark TBB::tbb)

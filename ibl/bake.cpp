@@ -62,6 +62,11 @@ double BakeParams::levelRoughness(int level) const {
 
 int BakeParams::sourceLevels() const { return std::bit_width(static_cast<unsigned>(size)); }
 
+int BakeParams::irradianceSourceLevel() const {
+  return std::countr_zero(static_cast<unsigned>(size)) -
+         std::countr_zero(static_cast<unsigned>(irradiance_source_size));
+}
+
 std::string BakeParams::validate() const {
   if (!isPowerOfTwo(size) || size < 2 || size > 4096)
     return "size must be a power of two in [2, 4096], not " + std::to_string(size);
@@ -93,6 +98,8 @@ BakeLayout bakeLayout(const BakeParams& p, int width, int height) {
     const int64_t n = p.size >> k;
     at += n * n;
   }
+  l.irradiance_texels = at;
+  at += int64_t{6} * p.irradiance_source_size * p.irradiance_source_size;
   l.source = {p.size, p.sourceLevels(), at};
   at += l.source.texelCount();
   l.prefiltered = {p.size, p.levels, at};
@@ -145,8 +152,9 @@ BakeResult Baker::bake(const Image& equirect) {
   const auto t0 = std::chrono::steady_clock::now();
   StageClock clock(r.timings);
 
-  // Inputs: the image, and the texel solid angles of every source level, computed in double.
-  std::vector<glm::vec4> host(static_cast<size_t>(L.total), glm::vec4(0.0f));
+  // Inputs, at the start of the buffer: the image, the texel solid angles of every source level,
+  // and the directions and solid angles of the irradiance source's texels, in double, rounded once.
+  std::vector<glm::vec4> host(static_cast<size_t>(L.source.offset), glm::vec4(0.0f));
   for (int y = 0; y < equirect.height; ++y)
     for (int x = 0; x < equirect.width; ++x)
       host[static_cast<size_t>(int64_t{y} * equirect.width + x)] = {
@@ -158,14 +166,29 @@ BakeResult Baker::bake(const Image& equirect) {
         host[static_cast<size_t>(L.solid_angles[static_cast<size_t>(k)] + int64_t{j} * n + i)].x =
             static_cast<float>(ref::cubeTexelSolidAngle(i, j, n));
   }
+  {
+    const int n = params_.irradiance_source_size;
+    for (int f = 0; f < 6; ++f)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const glm::dvec3 d = ref::cubeTexelDirection(f, i, j, n);
+          host[static_cast<size_t>(L.irradiance_texels + (int64_t{f} * n + j) * n + i)] = {
+              static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z),
+              static_cast<float>(ref::cubeTexelSolidAngle(i, j, n))};
+        }
+  }
   GLint max_texels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
   if (L.total > max_texels)
     throw InputError("bake: the environment needs " + std::to_string(L.total) +
                      " texels, more than this GPU's texture buffers hold (" +
                      std::to_string(max_texels) + "); use a smaller size or image");
-  env_ = gpu::StorageBuffer(host.size() * sizeof(glm::vec4), host.data());
-  env_view_ = gpu::TextureBufferView(env_, GL_RGBA32F);
+  if (env_texels_ != L.total) {  // the buffer is kept from one bake to the next of the same size
+    env_ = gpu::StorageBuffer(static_cast<size_t>(L.total) * sizeof(glm::vec4));
+    env_view_ = gpu::TextureBufferView(env_, GL_RGBA32F);
+    env_texels_ = L.total;
+  }
+  env_.upload(host.data(), host.size() * sizeof(glm::vec4));
   bindEnvironment();
   r.sequence = hammersleySequence(params_.samples);
   r.dfg_sequence = hammersleySequence(params_.dfg_samples);
@@ -250,12 +273,9 @@ BakeResult Baker::bake(const Image& equirect) {
   clock.mark("prefilter");
 
   const gpu::Program& irradiance = programs_.at("irradiance");
-  const int source_level = std::countr_zero(static_cast<unsigned>(params_.size)) -
-                           std::countr_zero(static_cast<unsigned>(params_.irradiance_source_size));
   setPyramid(irradiance, "u_source", L.source);
-  setUniform(irradiance, "u_sourceLevel", source_level);
-  setUniform(irradiance, "u_solidAngles",
-             static_cast<int>(L.solid_angles[static_cast<size_t>(source_level)]));
+  setUniform(irradiance, "u_sourceLevel", params_.irradianceSourceLevel());
+  setUniform(irradiance, "u_texels", static_cast<int>(L.irradiance_texels));
   setPyramid(irradiance, "u_dst", L.irradiance);
   dispatch(irradiance, params_.irradiance_size, params_.irradiance_size, 6, 8, 8);
   fillBorders(L.irradiance, 0);
@@ -273,8 +293,11 @@ BakeResult Baker::bake(const Image& equirect) {
   sequence_.bindBase(kSequenceBinding);
   clock.mark("dfg");
 
+  // The inputs are already here; the GPU's part of the buffer comes back.
+  r.env = std::move(host);
   r.env.resize(static_cast<size_t>(L.total));
-  env_.readInto(r.env.data(), r.env.size() * sizeof(glm::vec4));
+  glGetNamedBufferSubData(env_.id(), L.source.offset * sizeof(glm::vec4),
+                          (L.total - L.source.offset) * sizeof(glm::vec4), r.env.data() + L.source.offset);
   clock.mark("readback");
   glUseProgram(0);
   r.total_ms =

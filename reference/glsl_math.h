@@ -21,7 +21,15 @@ inline double max(double a, double b) { return std::max(a, b); }
 inline double min(double a, double b) { return std::min(a, b); }
 inline double sqrt(double x) { return std::sqrt(x); }
 inline double inversesqrt(double x) { return 1.0 / std::sqrt(x); }
-inline double pow(double x, double y) { return std::pow(x, y); }
+// pow(x, 5) (Schlick's Fresnel, in every sample of the DFG) as products: the same value to a few
+// double ULP, several times faster than std::pow.
+inline double pow(double x, double y) {
+  if (y == 5.0) {
+    const double x2 = x * x;
+    return x2 * x2 * x;
+  }
+  return std::pow(x, y);
+}
 inline double exp2(double x) { return std::exp2(x); }
 inline double log2(double x) { return std::log2(x); }
 inline bool isfinite(double x) { return std::isfinite(x); }

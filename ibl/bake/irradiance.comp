@@ -7,7 +7,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 uniform CubePyramid u_source;
 uniform int u_sourceLevel;
-uniform int u_solidAngles;
+uniform int u_texels;
 uniform CubePyramid u_dst;
 
 void main() {
@@ -16,5 +16,5 @@ void main() {
   if (id.x >= n || id.y >= n) return;
   vec3 N = cubeTexelDirection(id.z, id.x, id.y, n);
   envTexels[pyramidIndex(u_dst, 0, id.z, id.x, id.y)] =
-      vec4(irradianceOverPi(u_source, u_sourceLevel, N, u_solidAngles), 1.0);
+      vec4(irradianceOverPi(u_source, u_sourceLevel, N, u_texels), 1.0);
 }

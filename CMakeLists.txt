@@ -23,6 +23,7 @@ find_package(OpenImageIO CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)  # libpcg-cpp-dev, header-only
 
 # Debian's OpenImageIO 2.4 config lists /usr/include/opencv4, which only libopencv-dev provides.
@@ -58,6 +59,12 @@ target_link_libraries(pbrcheck_reference PUBLIC glm::glm Boost::headers TBB::tbb
 pbrcheck_library(pbrcheck_io io/files.cpp io/json_reader.cpp io/image_io.cpp)
 target_link_libraries(pbrcheck_io PUBLIC nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 
+# scene/: scene files, --set overrides, the built-in default scene, meshes (UV sphere, glTF through
+# tinygltf) and textures (procedural maps, image files).
+pbrcheck_library(pbrcheck_scene scene/scene.cpp scene/mesh.cpp scene/textures.cpp)
+target_link_libraries(pbrcheck_scene PUBLIC pbrcheck_io glm::glm PRIVATE TinyGLTF::TinyGLTF)
+target_compile_definitions(pbrcheck_scene PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # gpu/: headless OpenGL 4.5 through EGL, shaders with #include.
 pbrcheck_library(pbrcheck_gpu gpu/context.cpp gpu/shader_source.cpp gpu/program.cpp
                  gpu/shader_library.cpp)
@@ -70,24 +77,35 @@ pbrcheck_library(pbrcheck_ibl ibl/bake.cpp ibl/bake_output.cpp ibl/sample_sequen
 add_dependencies(pbrcheck_ibl pbrcheck_version)
 target_link_libraries(pbrcheck_ibl PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io)
 
+# render/: whole frames of a scene through the lab's shaders (render/shaders/ over brdf/, ibl/).
+pbrcheck_library(pbrcheck_render render/renderer.cpp)
+target_link_libraries(pbrcheck_render PUBLIC pbrcheck_scene pbrcheck_ibl)
+
 # check/: sweeps, the GPU kernels' drivers, error statistics, mutants.
 pbrcheck_library(pbrcheck_check check/sweep.cpp check/term_stats.cpp check/brdf_check.cpp
                  check/mutation.cpp check/ibl_check.cpp check/ibl_accuracy.cpp
-                 check/ibl_validation.cpp check/chi2.cpp)
+                 check/ibl_validation.cpp check/chi2.cpp check/frame_check.cpp
+                 check/frame_validation.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
 target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_ibl
-                      TBB::tbb)
+                      pbrcheck_render TBB::tbb)
+
+
+# bench/compare: benchmark runs against a baseline (Mann-Whitney U and a minimum change).
+pbrcheck_library(pbrcheck_benchcompare bench/compare.cpp)
+target_link_libraries(pbrcheck_benchcompare PUBLIC pbrcheck_io)
 
 # reports/: results as JSON and tables.
-pbrcheck_library(pbrcheck_reports reports/validate_report.cpp reports/ibl_report.cpp)
+pbrcheck_library(pbrcheck_reports reports/validate_report.cpp reports/ibl_report.cpp
+                 reports/frame_report.cpp)
 add_dependencies(pbrcheck_reports pbrcheck_version)
 target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
 
 # cli/: the pbrcheck command.
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
-               cli/bake_command.cpp cli/devices_command.cpp)
+               cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp)
 target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
-target_link_libraries(pbrcheck PRIVATE pbrcheck_reports CLI11::CLI11)
+target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_benchcompare CLI11::CLI11)
 
 # --- Tests and benchmarks ------------------------------------------------------------------
 enable_testing()

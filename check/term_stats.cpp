@@ -35,7 +35,7 @@ void keepWorse(WorstValue& mine, const WorstValue& other, bool by_ratio) {
 
 }  // namespace
 
-void TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {
+double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {
   const double gpu = gpu_f;
   if (std::isnan(r.bound)) r.bound = INFINITY;  // no bound known: never a failure, counted below
   if (sample != last_sample_) {
@@ -74,6 +74,7 @@ void TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslF
   ++histogram_[bin];
   keepWorse(s_.worst, w, true);
   keepWorse(s_.worst_relative, w, false);
+  return w.ratio;
 }
 
 void TermAccumulator::merge(const TermAccumulator& o) {

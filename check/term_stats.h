@@ -2,6 +2,9 @@
 // reference, each reference value carrying its fp32 error bound (reference/glsl_float.h).
 #pragma once
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -53,8 +56,11 @@ struct TermStats {
 class TermAccumulator {
  public:
   TermAccumulator(std::string term, std::vector<std::string> components);
-  void add(int64_t sample, int component, float gpu, ref::GlslFloat ref);
+  // Returns |gpu - ref| / tolerance (0 where both are the same non-finite value, inf where only
+  // one is non-finite).
+  double add(int64_t sample, int component, float gpu, ref::GlslFloat ref);
   void merge(const TermAccumulator& later);
+  TermAccumulator emptyCopy() const { return TermAccumulator(s_.term, s_.components); }
   TermStats finish() const;
 
  private:
@@ -67,6 +73,22 @@ class TermAccumulator {
   static constexpr int kMinExponent = -16, kMaxExponent = 4;
   std::vector<int64_t> histogram_;
 };
+
+// Runs add(k, rows) for k in [0, count) in parallel chunks, each into its own copy of `rows`,
+// merged in chunk order: the statistics do not depend on the thread count.
+template <class F>
+void accumulateInOrder(std::vector<TermAccumulator>& rows, int64_t count, int64_t chunk, F&& add) {
+  const int64_t chunks = (count + chunk - 1) / chunk;
+  std::vector<std::vector<TermAccumulator>> parts(static_cast<size_t>(chunks));
+  tbb::parallel_for(int64_t{0}, chunks, [&](int64_t c) {
+    std::vector<TermAccumulator> local;
+    for (const auto& r : rows) local.push_back(r.emptyCopy());
+    for (int64_t k = c * chunk; k < std::min(count, (c + 1) * chunk); ++k) add(k, local);
+    parts[static_cast<size_t>(c)] = std::move(local);
+  });
+  for (const auto& p : parts)
+    for (size_t t = 0; t < rows.size(); ++t) rows[t].merge(p[t]);
+}
 
 // Distance in units in the last place between two finite floats (0 for a == b, 1 for neighbours).
 int64_t ulpDistance(float a, float b);

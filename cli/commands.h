@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gpu/shader_source.h"
 #include "reports/validate_report.h"
 
 namespace pbrcheck::cli {
@@ -15,6 +16,9 @@ struct GpuOptions {
   std::optional<int> device;  // --gpu-device N
 };
 void addGpuOptions(CLI::App& sub, GpuOptions& gpu);
+// --shader NAME=FILE: a stand-in for a project shader file (InputError for a bad one).
+void addShaderOption(CLI::App& sub, std::vector<std::string>& shaders);
+gpu::IncludeOptions shaderOverrides(const std::vector<std::string>& shaders);
 
 struct ValidateOptions {
   GpuOptions gpu;
@@ -28,6 +32,7 @@ struct ValidateOptions {
   std::string geometry, diffuse;
   std::optional<double> min_roughness, min_NoV;
   bool no_ibl = false;
+  bool no_frame = false;
   std::vector<std::string> ibl_environments;
   bool long_run = false;
   bool quiet = false;
@@ -50,6 +55,20 @@ struct BakeOptions {
 };
 void addBakeCommand(CLI::App& app, BakeOptions& options);
 int runBake(const BakeOptions& options);
+
+struct RenderOptions {
+  GpuOptions gpu;
+  std::string scene_file;  // empty: the built-in default scene
+  std::string output;
+  std::vector<std::string> sets;
+  std::vector<std::string> shaders;
+  std::optional<int> width, height;
+  int bake_size = 256;
+  bool check = false;
+  bool quiet = false;
+};
+void addRenderCommand(CLI::App& app, RenderOptions& options);
+int runRender(const RenderOptions& options);
 
 struct DevicesOptions {};
 void addDevicesCommand(CLI::App& app, DevicesOptions& options);

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   cli::addValidateCommand(app, validate);
   cli::BakeOptions bake;
   cli::addBakeCommand(app, bake);
+  cli::RenderOptions render;
+  cli::addRenderCommand(app, render);
   cli::DevicesOptions devices;
   cli::addDevicesCommand(app, devices);
 
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     for (CLI::App* sub : app.get_subcommands()) {
       if (sub->get_name() == "validate") return cli::runValidate(validate);
       if (sub->get_name() == "bake") return cli::runBake(bake);
+      if (sub->get_name() == "render") return cli::runRender(render);
       if (sub->get_name() == "devices") return cli::runDevices(devices);
     }
   } catch (const InputError& e) {

@@ -11,6 +11,7 @@
 #include "ibl/environments.h"
 #include "io/error.h"
 #include "io/files.h"
+#include "reports/frame_report.h"
 #include "reports/ibl_report.h"
 
 namespace pbrcheck::cli {
@@ -85,6 +86,7 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
   sub->add_option("--min-nov", o.min_NoV, "NoV clamp in the reference (default 1e-4)")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_flag("--no-ibl", o.no_ibl, "Leave out the image-based lighting checks");
+  sub->add_flag("--no-frame", o.no_frame, "Leave out the pixel-level check of a whole frame");
   sub->add_option("--ibl-env", o.ibl_environments,
                   "Environment of the IBL checks (repeatable): a .hdr/.exr file or builtin:NAME; "
                   "default builtin:sky and builtin:studio")
@@ -198,6 +200,25 @@ int runValidate(const ValidateOptions& o) {
       }
     }
   }
+  // The frame is drawn with the shipped shaders: it is left out when validating a shader of one's
+  // own (--brdf).
+  if (!o.no_frame && o.brdf_file.empty()) {
+    run.ran_frame = true;
+    run.frame = check::validateFrame(check::frameCheckScene(), check::frameCheckRendererOptions(),
+                                     o.mutants, model, [&](const std::string& m) {
+                                       if (!o.quiet) out << "... " << m << "\n" << std::flush;
+                                     });
+    if (!o.quiet) {
+      out << "\n";
+      reports::printFrameCheck(out, run.frame.comparison);
+      out << "\n";
+      if (!run.frame.mutants.empty()) {
+        out << "Frame mutants (render/mutants.json):\n";
+        reports::printMutationTable(out, run.frame.mutants);
+        out << "\n";
+      }
+    }
+  }
   run.debug_messages = ctx->takeDebugMessages();
 
   if (!o.json_file.empty()) writeFileAtomic(o.json_file, reports::toJson(run).dump(2) + "\n");
@@ -224,6 +245,18 @@ int runValidate(const ValidateOptions& o) {
     std::snprintf(line, sizeof line, ", %d/%zu IBL mutants caught in %.1f s", caught,
                   run.ibl.mutants.size(), run.ibl.seconds_mutants);
     out << line;
+  }
+  if (run.ran_frame) {
+    std::snprintf(line, sizeof line, ", frame %.1f s: pixel check %s", run.frame.seconds,
+                  run.frame.comparison.pass() ? "pass" : "FAIL");
+    out << line;
+    if (!run.frame.mutants.empty()) {
+      int caught = 0;
+      for (const auto& m : run.frame.mutants) caught += m.caught ? 1 : 0;
+      std::snprintf(line, sizeof line, ", %d/%zu frame mutants caught in %.1f s", caught,
+                    run.frame.mutants.size(), run.frame.seconds_mutants);
+      out << line;
+    }
   }
   out << ")\n";
   return pass ? kExitPass : kExitCheckFailed;

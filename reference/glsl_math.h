@@ -4,6 +4,7 @@
 #pragma once
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,8 @@ namespace pbrcheck::ref {
 
 template <class T>
 using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <class T>
+using Vec4 = glm::vec<4, T, glm::defaultp>;
 
 // Scalar built-ins for plain double; GlslFloat has its own (glsl_float.h).
 inline double abs(double x) { return std::abs(x); }

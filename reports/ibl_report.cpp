@@ -192,23 +192,25 @@ json toJson(const check::IblValidation& v) {
            {"accuracy_checks", checks},
            {"pass", v.pass()},
            {"timing_seconds", {{"ibl", v.seconds}, {"mutants", v.seconds_mutants}}}};
-  if (!v.mutants.empty()) {
-    json list = json::array();
-    int caught = 0;
-    for (const auto& m : v.mutants) {
-      caught += m.caught ? 1 : 0;
-      list.push_back({{"id", m.mutant.id},
-                      {"file", m.mutant.file},
-                      {"description", m.mutant.description},
-                      {"compiled", m.compiled},
-                      {"caught", m.caught},
-                      {"caught_by", m.caught_by},
-                      {"failures", m.failures},
-                      {"max_error_over_tolerance", number(m.max_bound_ratio)}});
-    }
-    doc["mutants"] = {{"total", v.mutants.size()}, {"caught", caught}, {"list", list}};
-  }
+  if (!v.mutants.empty()) doc["mutants"] = toJson(v.mutants);
   return doc;
+}
+
+json toJson(const std::vector<check::MutantOutcome>& mutants) {
+  json list = json::array();
+  int caught = 0;
+  for (const auto& m : mutants) {
+    caught += m.caught ? 1 : 0;
+    list.push_back({{"id", m.mutant.id},
+                    {"file", m.mutant.file},
+                    {"description", m.mutant.description},
+                    {"compiled", m.compiled},
+                    {"caught", m.caught},
+                    {"caught_by", m.caught_by},
+                    {"failures", m.failures},
+                    {"max_error_over_tolerance", number(m.max_bound_ratio)}});
+  }
+  return {{"total", mutants.size()}, {"caught", caught}, {"list", list}};
 }
 
 }  // namespace pbrcheck::reports

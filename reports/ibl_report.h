@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <ostream>
+#include <vector>
 
 #include "check/ibl_validation.h"
 
@@ -13,5 +14,7 @@ void printIblEquivalence(std::ostream& out, const check::IblValidation& v);
 void printIblAccuracy(std::ostream& out, const check::IblValidation& v);
 nlohmann::json toJson(const check::IblValidation& v);
 nlohmann::json toJson(const check::TermStats& t, const std::string& worst_where);
+// Mutants of any stage: {total, caught, list: [{id, file, description, caught, caught_by, ...}]}.
+nlohmann::json toJson(const std::vector<check::MutantOutcome>& mutants);
 
 }  // namespace pbrcheck::reports

@@ -1,8 +1,10 @@
 #include "reports/validate_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "reports/frame_report.h"
 #include "reports/ibl_report.h"
 #include "reports/version.h"
 
@@ -52,6 +54,7 @@ int ValidateRun::mutantsCaught() const {
 bool ValidateRun::pass() const {
   if (!comparison.pass()) return false;
   if (ran_ibl && !ibl.pass()) return false;
+  if (ran_frame && !frame.pass()) return false;
   for (const auto& m : mutants)
     if (!m.caught || !m.compiled) return false;
   return true;
@@ -110,20 +113,9 @@ json toJson(const ValidateRun& run) {
            {"terms", terms},
            {"pass", run.pass()},
            {"timing_seconds", {{"brdf", run.seconds_brdf}, {"mutants", run.seconds_mutants}}}};
-  if (run.ran_mutants) {
-    json list = json::array();
-    for (const auto& m : run.mutants)
-      list.push_back(json{{"id", m.mutant.id},
-                          {"description", m.mutant.description},
-                          {"compiled", m.compiled},
-                          {"caught", m.caught},
-                          {"caught_by", m.caught_by},
-                          {"failures", m.failures},
-                          {"max_error_over_tolerance", number(m.max_bound_ratio)}});
-    doc["mutants"] = {
-        {"total", run.mutants.size()}, {"caught", run.mutantsCaught()}, {"list", list}};
-  }
+  if (run.ran_mutants) doc["mutants"] = toJson(run.mutants);
   if (run.ran_ibl) doc["ibl"] = toJson(run.ibl);
+  if (run.ran_frame) doc["frame"] = toJson(run.frame);
   json messages = json::array();
   for (const auto& d : run.debug_messages)
     messages.push_back(json{{"source", d.source},
@@ -178,8 +170,10 @@ void printWorstCases(std::ostream& out, const check::BrdfComparison& c,
 
 void printMutationTable(std::ostream& out, const std::vector<check::MutantOutcome>& mutants) {
   int caught = 0;
-  char line[320];
-  std::snprintf(line, sizeof line, "%-28s %-8s %9s %10s  %s\n", "mutant", "verdict", "fails",
+  char line[512];
+  int width = 28;  // the longest id
+  for (const auto& m : mutants) width = std::max(width, static_cast<int>(m.mutant.id.size()));
+  std::snprintf(line, sizeof line, "%-*s %-8s %9s %10s  %s\n", width, "mutant", "verdict", "fails",
                 "err/tol", "caught by");
   out << line;
   for (const auto& m : mutants) {
@@ -187,7 +181,7 @@ void printMutationTable(std::ostream& out, const std::vector<check::MutantOutcom
     for (const auto& t : m.caught_by) by += (by.empty() ? "" : ", ") + t;
     if (!m.compiled) by = "does not compile";
     caught += m.caught ? 1 : 0;
-    std::snprintf(line, sizeof line, "%-28s %-8s %9lld %10s  %s\n", m.mutant.id.c_str(),
+    std::snprintf(line, sizeof line, "%-*s %-8s %9lld %10s  %s\n", width, m.mutant.id.c_str(),
                   m.caught ? "caught" : (m.compiled ? "SURVIVED" : "INVALID"),
                   static_cast<long long>(m.failures), sci(m.max_bound_ratio).c_str(), by.c_str());
     out << line;

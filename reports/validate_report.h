@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "check/brdf_check.h"
+#include "check/frame_validation.h"
 #include "check/ibl_validation.h"
 #include "check/mutation.h"
 #include "check/sweep.h"
@@ -27,6 +28,8 @@ struct ValidateRun {
   std::vector<check::MutantOutcome> mutants;
   bool ran_ibl = false;
   check::IblValidation ibl;
+  bool ran_frame = false;
+  check::FrameValidation frame;
   std::vector<gpu::DebugMessage> debug_messages;
   double seconds_brdf = 0.0, seconds_mutants = 0.0;  // wall time (left out of determinism)
 

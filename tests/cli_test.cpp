@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 using test::runPbrcheck;
 
 const std::string kData = std::string(PBRCHECK_SOURCE_DIR) + "/tests/data/";
-const std::string kFast = " --count 20000 --no-ibl";
+const std::string kFast = " --count 20000 --no-ibl --no-frame";
 
 class Cli : public test::TempDirTest {
  protected:
@@ -46,6 +46,19 @@ TEST_F(Cli, JsonResultIsWrittenWhole) {
   EXPECT_EQ(j["sweep"]["count"].get<int>(), 20000);
   EXPECT_FALSE(j["gpu"]["renderer"].get<std::string>().empty());
   EXPECT_EQ(filesIn(), 1u) << "no temporary file left behind";
+}
+
+// Without --no-frame, validate also checks a whole frame pixel by pixel and reports it.
+TEST_F(Cli, ValidateChecksAWholeFrame) {
+  const auto r = runPbrcheck("validate --count 20000 --no-ibl --json " + path("result.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("Pixel check ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frame "), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(test::slurp(path("result.json")));
+  ASSERT_TRUE(j.contains("frame"));
+  EXPECT_TRUE(j["frame"]["pass"].get<bool>());
+  EXPECT_EQ(j["frame"]["check"]["rows"].size(), 8u);
+  EXPECT_EQ(j["frame"]["check"]["pixels"].get<int>(), 192 * 108);
 }
 
 TEST_F(Cli, MutantsAreAllCaught) {

@@ -1,0 +1,43 @@
+// The pixel-level check of a frame: every pixel of a recorded frame (render/renderer.h) recomputed
+// by the reference from the inputs the GPU used, stage by stage, each on the GPU's own values
+// from the stage before: an equivalence check with the same fp32 bounds as the BRDF terms.
+//
+// Rows: position (the shading position against the one the depth buffer gives at the pixel's
+// centre: geometry, displacement included), material (setupMaterial from the map texels),
+// normal (perturbNormal), direct (shadePointLight), ibl (computeIBL, exact IBL filtering),
+// color (direct + ibl + emissive, and alpha = opacity), skybox (the background), display
+// (exposure, tone mapping, gamma of the linear frame).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "check/term_stats.h"
+#include "io/image_io.h"
+#include "reference/brdf_model.h"
+#include "render/renderer.h"
+
+namespace pbrcheck::check {
+
+struct FrameRow {
+  TermStats stats;
+  std::string worst_where;  // "pixel (x, y), sphere"
+};
+
+struct FrameComparison {
+  std::vector<FrameRow> rows;
+  int64_t pixels = 0, background = 0;
+  // Per pixel, the largest |gpu - ref| / tolerance over every row (1 channel): below 1 passes.
+  Image error;
+  bool pass() const;
+  const FrameRow* find(const std::string& term) const;
+};
+
+FrameComparison checkFrame(const render::Frame& frame, const render::Renderer& renderer,
+                           const ref::BrdfModel& model = {});
+
+// The error image as a heat map (OpenImageIO's "inferno" colour map) of log10(error / tolerance)
+// over [-4, 1]: black far below the tolerance, yellow above it.
+Image errorHeatMap(const Image& error);
+
+}  // namespace pbrcheck::check

@@ -1,0 +1,89 @@
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "check/frame_check.h"
+#include "cli/commands.h"
+#include "gpu/context.h"
+#include "io/error.h"
+#include "io/files.h"
+#include "render/renderer.h"
+#include "reports/frame_report.h"
+#include "reports/validate_report.h"
+
+namespace pbrcheck::cli {
+
+void addRenderCommand(CLI::App& app, RenderOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "render",
+      "Render a scene headless with the production shaders: the linear frame (EXR) and the "
+      "display frame (PNG); with --check, every pixel recomputed by the reference");
+  addGpuOptions(*sub, o.gpu);
+  sub->add_option("scene", o.scene_file, "Scene file (JSON); the built-in default scene otherwise");
+  sub->add_option("-o,--output", o.output, "Output folder (created if missing)")->required();
+  sub->add_option("--set", o.sets,
+                  "Override a scene value: PATH=VALUE, e.g. entities.sphere.material.roughness=0.3 "
+                  "(repeatable)")
+      ->take_all();
+  sub->add_option("--width", o.width, "Frame width (overrides the scene's)")
+      ->check(CLI::Range(1, 16384));
+  sub->add_option("--height", o.height, "Frame height (overrides the scene's)")
+      ->check(CLI::Range(1, 16384));
+  sub->add_option("--bake-size", o.bake_size,
+                  "Face size of the environment's bake (power of two, default 256)");
+  sub->add_flag("--check", o.check,
+                "Also recompute every pixel in the reference: check.json, error.exr and error.png "
+                "(a heat map); exit 1 when a pixel is beyond its tolerance");
+  addShaderOption(*sub, o.shaders);
+  sub->add_flag("--quiet", o.quiet, "Print the files written only");
+}
+
+int runRender(const RenderOptions& o) {
+  std::vector<std::string> sets = o.sets;
+  if (o.width) sets.push_back("width=" + std::to_string(*o.width));
+  if (o.height) sets.push_back("height=" + std::to_string(*o.height));
+  const scene::Scene scene =
+      o.scene_file.empty() ? scene::defaultScene(sets) : scene::loadScene(o.scene_file, sets);
+  render::RendererOptions options;
+  options.overrides = shaderOverrides(o.shaders);
+  options.bake.size = o.bake_size;
+  // The irradiance map and its source shrink with a small bake.
+  options.bake.irradiance_source_size = std::min(options.bake.irradiance_source_size, o.bake_size);
+  options.bake.irradiance_size =
+      std::min(options.bake.irradiance_size, std::max(1, o.bake_size / 2));
+  if (const auto problem = options.bake.validate(); !problem.empty())
+    throw InputError("--bake-size " + std::to_string(o.bake_size) + ": " + problem);
+  const std::filesystem::path out = o.output;
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (!std::filesystem::is_directory(out))
+    throw InputError(o.output + ": cannot create the output folder");
+
+  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
+  if (!o.quiet)
+    std::cout << "GPU: " << ctx->info().renderer << " | " << ctx->info().version << " ["
+              << ctx->info().platform << "]\n";
+  render::Renderer renderer(scene, options);
+  renderer.renderTimed();  // the first frame compiles the shaders' variants; its time is not the
+                           // frame's
+  const render::Frame frame = renderer.render();
+  std::vector<std::filesystem::path> files = reports::writeFrame(out, frame, renderer, ctx->info());
+  int exit_code = kExitPass;
+  if (o.check) {
+    const render::Frame recorded = renderer.renderRecorded();
+    const check::FrameComparison cmp = check::checkFrame(recorded, renderer);
+    const auto more = reports::writeFrameCheck(out, cmp, recorded);
+    files.insert(files.end(), more.begin(), more.end());
+    if (!o.quiet) reports::printFrameCheck(std::cout, cmp);
+    if (!cmp.pass()) exit_code = kExitCheckFailed;
+  }
+  if (!o.quiet) {
+    std::printf(
+        "Frame %d x %d, %zu triangles: %.1f ms (wall time to glFinish, after a warm-up frame)\n",
+        frame.width, frame.height, renderer.triangles(), frame.gpu_ms);
+  }
+  for (const auto& f : files) std::cout << f.string() << "\n";
+  return exit_code;
+}
+
+}  // namespace pbrcheck::cli

@@ -62,6 +62,7 @@ struct RenderOptions {
   std::string output;
   std::vector<std::string> sets;
   std::vector<std::string> shaders;
+  std::vector<std::string> probes;  // "X,Y"
   std::optional<int> width, height;
   int bake_size = 256;
   bool check = false;

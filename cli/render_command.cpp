@@ -34,6 +34,10 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
   sub->add_flag("--check", o.check,
                 "Also recompute every pixel in the reference: check.json, error.exr and error.png "
                 "(a heat map); exit 1 when a pixel is beyond its tolerance");
+  sub->add_option("--probe", o.probes,
+                  "Print what the shader saw and computed at pixel X,Y (row 0 at the top) of the "
+                  "check frame (repeatable)")
+      ->take_all();
   addShaderOption(*sub, o.shaders);
   sub->add_flag("--quiet", o.quiet, "Print the files written only");
 }
@@ -53,6 +57,17 @@ int runRender(const RenderOptions& o) {
       std::min(options.bake.irradiance_size, std::max(1, o.bake_size / 2));
   if (const auto problem = options.bake.validate(); !problem.empty())
     throw InputError("--bake-size " + std::to_string(o.bake_size) + ": " + problem);
+  std::vector<std::pair<int, int>> probes;
+  for (const auto& p : o.probes) {
+    int x = -1, y = -1;
+    char end = 0;
+    if (std::sscanf(p.c_str(), "%d,%d%c", &x, &y, &end) != 2 || x < 0 || y < 0 ||
+        x >= scene.width || y >= scene.height)
+      throw InputError("--probe " + p + ": expected X,Y inside the " + std::to_string(scene.width) +
+                       " x " + std::to_string(scene.height) + " frame");
+    probes.emplace_back(x, y);
+  }
+  const bool check = o.check || !probes.empty();
   const std::filesystem::path out = o.output;
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
@@ -69,12 +84,14 @@ int runRender(const RenderOptions& o) {
   const render::Frame frame = renderer.render();
   std::vector<std::filesystem::path> files = reports::writeFrame(out, frame, renderer, ctx->info());
   int exit_code = kExitPass;
-  if (o.check) {
+  if (check) {
     const render::Frame recorded = renderer.renderRecorded();
     const check::FrameComparison cmp = check::checkFrame(recorded, renderer);
     const auto more = reports::writeFrameCheck(out, cmp, recorded);
     files.insert(files.end(), more.begin(), more.end());
     if (!o.quiet) reports::printFrameCheck(std::cout, cmp);
+    for (const auto& [x, y] : probes)
+      reports::printPixelRecord(std::cout, recorded, renderer, x, y);
     if (!cmp.pass()) exit_code = kExitCheckFailed;
   }
   if (!o.quiet) {

@@ -63,7 +63,9 @@ struct GpuMesh {
 
 struct GpuTexture {
   GLuint id = 0;
-  explicit GpuTexture(const Image& img, bool exact) {
+  // Wrapping: repeat in u and v (glTF's default sampler, tiling texture sets), except that the
+  // procedural maps of the UV sphere clamp v at the poles.
+  GpuTexture(const Image& img, bool exact, bool clamp_v) {
     // Maps in half float with mipmaps; the height map in 32-bit float, one level (the vertex
     // shader reads level 0).
     const GLenum internal = exact ? GL_R32F : (img.channels == 1 ? GL_R16F : GL_RGBA16F);
@@ -78,7 +80,7 @@ struct GpuTexture {
     glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, exact ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
     glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_T, clamp_v ? GL_CLAMP_TO_EDGE : GL_REPEAT);
   }
   ~GpuTexture() {
     if (id) glDeleteTextures(1, &id);
@@ -205,11 +207,11 @@ struct Renderer::Impl {
     if (empty_vao) glDeleteVertexArrays(1, &empty_vao);
   }
 
-  const GpuTexture* texture(const std::string& key, const std::function<Image()>& make,
-                            bool exact) {
+  const GpuTexture* texture(const std::string& key, const std::function<Image()>& make, bool exact,
+                            bool clamp_v) {
     auto it = textures.find(key);
     if (it == textures.end())
-      it = textures.emplace(key, std::make_unique<GpuTexture>(make(), exact)).first;
+      it = textures.emplace(key, std::make_unique<GpuTexture>(make(), exact, clamp_v)).first;
     return it->second.get();
   }
 };
@@ -254,8 +256,12 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
       d.info.color = m.color * (g ? glm::vec3(g->base_color_factor) : glm::vec3(1.0f));
       d.info.roughness = m.roughness * (g ? g->roughness_factor : 1.0f);
       d.info.metalness = m.metalness * (g ? g->metallic_factor : 1.0f);
-      const glm::vec3 emissive =
-          (g && m.emissive == glm::vec3(0.0f)) ? g->emissive_factor : m.emissive;
+      // The model's emissive factor scales its emissive texture: with the scene's emissive map off,
+      // the model's glow goes too (a colour the scene sets stays).
+      glm::vec3 emissive = m.emissive;
+      if (g && m.emissive == glm::vec3(0.0f) &&
+          (g->emissive_texture.empty() || m.map(MapKind::kEmissive).enabled))
+        emissive = g->emissive_factor;
       d.info.emissive = emissive * m.emissive_strength;
       d.info.opacity = m.opacity * (g ? g->base_color_factor.a : 1.0f);
       d.info.normal_scale = m.normal_scale * (g ? g->normal_scale : 1.0f);
@@ -301,7 +307,7 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
               return file.empty() ? scene::proceduralMap(kind)
                                   : scene::loadMapImage(file, kind, channel);
             },
-            exact);
+            exact, file.empty());
         if (kind == MapKind::kDisplacement) {
           d.height = tex;
           d.displacement_scale = m.displacement_scale;
@@ -413,6 +419,8 @@ void setDrawUniforms(GLuint p, const Draw& d, int index) {
   setFloat(p, "u_factors.opacity", i.opacity);
   setFloat(p, "u_factors.normal_scale", i.normal_scale);
   setInt(p, "u_drawIndex", index);
+  // A mirroring transform turns the winding around: front faces stay the outside.
+  glFrontFace(glm::determinant(glm::mat3(i.model)) < 0.0f ? GL_CW : GL_CCW);
   for (int k = 0; k < 7; ++k)
     if (d.maps[k]) glBindTextureUnit(kMapUnits[k], d.maps[k]->id);
   if (d.height) glBindTextureUnit(kHeightUnit, d.height->id);
@@ -512,10 +520,17 @@ static void drawFrame(Renderer::Impl& I, const scene::Scene& s, const glm::mat4&
       glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
       glUseProgram(p);
+      // Each one's far side first, then its near side (back faces, then front faces), so that a
+      // closed surface blends over itself in order.
+      glEnable(GL_CULL_FACE);
       for (size_t k : order) {
         setDrawUniforms(p, I.draws[k], static_cast<int>(k));
-        drawMesh(*I.draws[k].mesh);
+        for (GLenum culled : {GL_FRONT, GL_BACK}) {
+          glCullFace(culled);
+          drawMesh(*I.draws[k].mesh);
+        }
       }
+      glDisable(GL_CULL_FACE);
       glDisable(GL_BLEND);
       glDepthMask(GL_TRUE);
     }
@@ -536,6 +551,7 @@ static void drawFrame(Renderer::Impl& I, const scene::Scene& s, const glm::mat4&
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glUseProgram(0);
   glBindVertexArray(0);
+  glFrontFace(GL_CCW);
 }
 
 double Renderer::renderTimed() {

@@ -22,6 +22,9 @@ std::vector<std::filesystem::path> writeFrameCheck(const std::filesystem::path& 
                                                    const check::FrameComparison& comparison,
                                                    const render::Frame& recorded);
 void printFrameCheck(std::ostream& out, const check::FrameComparison& comparison);
+// Everything the shader recorded at pixel (x, y) of a recorded frame (row 0 at the top).
+void printPixelRecord(std::ostream& out, const render::Frame& recorded,
+                      const render::Renderer& renderer, int x, int y);
 nlohmann::json toJson(const check::FrameComparison& comparison);
 nlohmann::json toJson(const check::FrameValidation& validation);
 

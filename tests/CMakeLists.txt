@@ -60,3 +60,10 @@ pbrcheck_test(frame_check_test frame_check_test.cpp)
 pbrcheck_test(frame_mutation_test frame_mutation_test.cpp)
 pbrcheck_test(render_cli_test render_cli_test.cpp)
 add_dependencies(render_cli_test pbrcheck)
+pbrcheck_test(golden_test golden_test.cpp)
+add_dependencies(golden_test pbrcheck)
+# Regenerates the golden frames (review them before committing).
+add_custom_target(update_goldens
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/goldens/update.sh $<TARGET_FILE:pbrcheck>
+  DEPENDS pbrcheck USES_TERMINAL
+  COMMENT "Regenerating tests/goldens/*.png")

@@ -103,9 +103,10 @@ target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
 
 # cli/: the pbrcheck command.
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
-               cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp)
+               cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp
+               cli/bench_command.cpp)
 target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
-target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_benchcompare CLI11::CLI11)
+target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_framebench CLI11::CLI11)
 
 # --- Tests and benchmarks ------------------------------------------------------------------
 enable_testing()

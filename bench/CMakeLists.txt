@@ -6,3 +6,13 @@ target_link_libraries(bench_brdf_terms PRIVATE pbrcheck_check benchmark::benchma
 add_executable(bench_ibl bench_ibl.cpp)
 target_compile_options(bench_ibl PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(bench_ibl PRIVATE pbrcheck_ibl benchmark::benchmark TBB::tbb)
+
+# The frame-cost matrix (bench/frame_benchmarks.cpp, shared with `pbrcheck bench`).
+add_library(pbrcheck_framebench STATIC frame_benchmarks.cpp)
+target_compile_options(pbrcheck_framebench PRIVATE ${PBRCHECK_WARNINGS})
+target_link_libraries(pbrcheck_framebench PUBLIC pbrcheck_render pbrcheck_benchcompare
+                      benchmark::benchmark)
+
+add_executable(bench_frame bench_frame.cpp)
+target_compile_options(bench_frame PRIVATE ${PBRCHECK_WARNINGS})
+target_link_libraries(bench_frame PRIVATE pbrcheck_framebench)

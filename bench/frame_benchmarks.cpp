@@ -3,10 +3,16 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
+#include <thread>
 
+#include "gpu/shader_library.h"
+#include "io/error.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -37,8 +43,9 @@ const MapCase kMapCases[] = {
 
 const std::pair<int, int> kResolutions[] = {{640, 360}, {1280, 720}, {1920, 1080}};
 const float kRoughness[] = {0.0f, 0.25f, 0.5f, 0.75f, 1.0f};
+const int kSegments[] = {16, 64, 256, 1024};
 
-// One renderer per scene, kept for the whole run: the bake is done once.
+// One renderer per scene, kept for the whole run: each bakes its environment once.
 std::map<std::string, std::unique_ptr<render::Renderer>>& renderers() {
   static std::map<std::string, std::unique_ptr<render::Renderer>> r;
   return r;
@@ -51,13 +58,15 @@ render::Renderer& rendererFor(const std::string& key, const scene::Scene& s,
   if (it == all.end()) {
     render::RendererOptions ro;
     ro.bake.size = o.bake_size;
+    ro.bake.irradiance_source_size = std::min(ro.bake.irradiance_source_size, o.bake_size);
+    ro.bake.irradiance_size = std::min(ro.bake.irradiance_size, std::max(1, o.bake_size / 2));
     ro.overrides = o.overrides;
     it = all.emplace(key, std::make_unique<render::Renderer>(s, ro)).first;
   }
   return *it->second;
 }
 
-// Every map of the default sphere, the procedural emissive and opacity ones too.
+// The default sphere with every map, the procedural emissive and opacity ones too.
 scene::Scene matrixScene() {
   return scene::defaultScene({"entities.sphere.material.maps.emissive=true",
                               "entities.sphere.material.maps.opacity=true",
@@ -66,7 +75,9 @@ scene::Scene matrixScene() {
 
 void frame(benchmark::State& state, render::Renderer& r, int w, int h) {
   r.setFrameSize(w, h);
-  r.renderTimed();  // the first frame compiles the shaders and sizes the targets
+  // Warm-up: the first frames of a variant compile its shaders, size the targets and touch the
+  // textures (on llvmpipe the first one or two frames take several times longer).
+  for (int k = 0; k < 3; ++k) r.renderTimed();
   GLuint query = 0;
   glCreateQueries(GL_TIME_ELAPSED, 1, &query);
   double timer_ms = 0.0;
@@ -88,40 +99,123 @@ void frame(benchmark::State& state, render::Renderer& r, int w, int h) {
   state.counters["triangles"] = static_cast<double>(r.triangles());
 }
 
+void registerFrame(const std::string& name, std::function<void(benchmark::State&)> body) {
+  benchmark::RegisterBenchmark(name.c_str(), std::move(body))
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
+std::string resolution(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 }  // namespace
 
-void registerFrameBenchmarks(const FrameBenchOptions& o) {
+std::string registerFrameBenchmarks(const FrameBenchOptions& o) {
   for (const auto& [w, h] : kResolutions)
     for (const auto& maps : kMapCases)
       for (float rough : kRoughness) {
         char name[96];
-        std::snprintf(name, sizeof name, "Frame/%s/r%.2f/%dx%d", maps.name, rough, w, h);
-        benchmark::RegisterBenchmark(name,
-                                     [=](benchmark::State& state) {
-                                       render::Renderer& r =
-                                           rendererFor("matrix", matrixScene(), o);
-                                       r.setMaterialOverride(rough, maps.bits);
-                                       frame(state, r, w, h);
-                                       r.setMaterialOverride(std::nullopt, std::nullopt);
-                                     })
-            ->UseManualTime()
-            ->Unit(benchmark::kMillisecond);
+        std::snprintf(name, sizeof name, "Frame/%s/r%.2f/%s", maps.name, rough,
+                      resolution(w, h).c_str());
+        registerFrame(name, [=, w = w, h = h](benchmark::State& state) {
+          render::Renderer& r = rendererFor("matrix", matrixScene(), o);
+          r.setMaterialOverride(rough, maps.bits);
+          frame(state, r, w, h);
+          r.setMaterialOverride(std::nullopt, std::nullopt);
+        });
       }
-  // Cost against triangles: the sphere's tessellation, all maps, 1280 x 720.
-  for (int segments : {16, 64, 256, 1024}) {
-    benchmark::RegisterBenchmark(
-        ("Frame/tessellation/" + std::to_string(segments) + "/1280x720").c_str(),
-        [=](benchmark::State& state) {
-          const scene::Scene s =
-              scene::defaultScene({"entities.sphere.mesh.segments=" + std::to_string(segments)});
-          frame(state, rendererFor("segments" + std::to_string(segments), s, o), 1280, 720);
-        })
-        ->UseManualTime()
-        ->Unit(benchmark::kMillisecond);
+  // Cost against triangles: the sphere's tessellation, every map, 1280 x 720.
+  for (int segments : kSegments)
+    registerFrame("Frame/tessellation/" + std::to_string(segments) + "/1280x720",
+                  [=](benchmark::State& state) {
+                    scene::Scene s = matrixScene();
+                    s.entities[1].mesh.segments = segments;
+                    frame(state, rendererFor("segments" + std::to_string(segments), s, o), 1280,
+                          720);
+                  });
+  if (!o.lab_scene) return "lab scene: left out";
+  const auto lab_file = gpu::shaderRoot() / "scenes/lab.json";
+  try {
+    const scene::Scene lab = scene::loadScene(lab_file);
+    for (const auto& [w, h] : kResolutions)
+      registerFrame("Frame/lab/" + resolution(w, h), [=, w = w, h = h](benchmark::State& state) {
+        frame(state, rendererFor("lab", lab, o), w, h);
+      });
+    return "lab scene: " + lab_file.string();
+  } catch (const InputError& e) {
+    return std::string("lab scene: left out (") + e.what() + ")";
   }
-  if (o.lab_scene) {
-    const auto lab = scene::assetsDir() / "../../main/scenes/lab.json";
-    (void)lab;
+}
+
+void releaseFrameBenchmarks() { renderers().clear(); }
+
+void addFrameBenchContext(const gpu::GpuInfo& gpu, const FrameBenchOptions& o) {
+  benchmark::AddCustomContext("gl_renderer", gpu.renderer);
+  benchmark::AddCustomContext("gl_version", gpu.version);
+  benchmark::AddCustomContext("egl_platform", gpu.platform);
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  // llvmpipe rasterises on LP_NUM_THREADS threads, by default one per core.
+  benchmark::AddCustomContext(
+      "LP_NUM_THREADS", threads ? std::string(threads)
+                                : "unset (llvmpipe uses one thread per core: " +
+                                      std::to_string(std::thread::hardware_concurrency()) + ")");
+  benchmark::AddCustomContext("bake_size", std::to_string(o.bake_size));
+  benchmark::AddCustomContext("time", "wall time of one frame after glFinish (manual time)");
+}
+
+void printFrameSummary(std::ostream& out, const std::map<std::string, BenchmarkRuns>& runs) {
+  auto ms = [&](const std::string& name) {
+    auto it = runs.find(name + "/manual_time");  // Google Benchmark's name for manual time
+    if (it == runs.end()) it = runs.find(name);
+    return it == runs.end() ? NAN : median(it->second.real_ns) / 1e6;
+  };
+  char line[256];
+  out << "Frame cost of each map, as a ratio to no maps (geometric mean over the roughness and "
+         "resolution run):\n";
+  for (const auto& maps : kMapCases) {
+    double log_sum = 0.0;
+    int n = 0;
+    for (const auto& [w, h] : kResolutions)
+      for (float rough : kRoughness) {
+        char a[96], b[96];
+        std::snprintf(a, sizeof a, "Frame/%s/r%.2f/%s", maps.name, rough, resolution(w, h).c_str());
+        std::snprintf(b, sizeof b, "Frame/none/r%.2f/%s", rough, resolution(w, h).c_str());
+        const double ratio = ms(a) / ms(b);
+        if (std::isfinite(ratio) && ratio > 0.0) log_sum += std::log(ratio), ++n;
+      }
+    if (n == 0) continue;
+    std::snprintf(line, sizeof line, "  %-13s %6.3f  (%d cases)\n", maps.name,
+                  std::exp(log_sum / n), n);
+    out << line;
+  }
+  out << "Cost against pixels (every map, roughness 0.5):\n";
+  for (const auto& [w, h] : kResolutions) {
+    const double t = ms("Frame/all/r0.50/" + resolution(w, h));
+    if (!std::isfinite(t)) continue;
+    std::snprintf(line, sizeof line, "  %-10s %8.2f ms  %7.2f Mpix/s  %7.3f ms per Mpix\n",
+                  resolution(w, h).c_str(), t, w * h / 1e3 / t, t / (w * h / 1e6));
+    out << line;
+  }
+  out << "Cost against triangles (every map, 1280x720):\n";
+  for (int segments : kSegments) {
+    const double t = ms("Frame/tessellation/" + std::to_string(segments) + "/1280x720");
+    if (!std::isfinite(t)) continue;
+    const double triangles = 2.0 * segments * (segments / 2 - 1);
+    std::snprintf(line, sizeof line, "  %5d segments %9.0f triangles %8.2f ms\n", segments,
+                  triangles, t);
+    out << line;
+  }
+  for (const auto& [w, h] : kResolutions) {
+    const double t = ms("Frame/lab/" + resolution(w, h));
+    if (!std::isfinite(t)) continue;
+    std::snprintf(line, sizeof line, "Lab scene %-10s %8.2f ms\n", resolution(w, h).c_str(), t);
+    out << line;
   }
 }
 

@@ -1,24 +1,42 @@
-// The frame-cost matrix, registered with Google Benchmark: the built-in default scene over
-// roughness {0, .25, .5, .75, 1} x maps {none, each alone, all} x {640x360, 1280x720, 1920x1080},
-// the sphere's tessellation, and the lab's scene where the shared assets are. Each iteration is
-// one frame: its wall time after glFinish (Google Benchmark's manual time); a GL_TIME_ELAPSED
-// query of the same frame is a counter (on llvmpipe it measures a fraction of the pass only).
-// Used by bench/bench_frame.cpp and `pbrcheck bench`.
+// The frame-cost matrix, registered with Google Benchmark: the built-in default scene with every
+// map over roughness {0, .25, .5, .75, 1} x maps {none, each alone, all} x {640x360, 1280x720,
+// 1920x1080}; the sphere's tessellation (cost against triangles); and the lab's scene
+// (scenes/lab.json) where the shared assets are. Each iteration is one frame: its wall time after
+// glFinish is Google Benchmark's manual time (the figure); a GL_TIME_ELAPSED query of the same
+// frame is the gl_timer_ms counter (Mesa's llvmpipe reports a fraction of the pass there, a real
+// GPU its whole GPU time). Counters: fps, mpix_per_s, triangles. Used by bench/bench_frame.cpp
+// and `pbrcheck bench`.
 #pragma once
 
+#include <ostream>
 #include <string>
 
+#include "bench/compare.h"
+#include "gpu/context.h"
 #include "gpu/shader_source.h"
 
 namespace pbrcheck::bench {
 
 struct FrameBenchOptions {
   int bake_size = 256;
-  gpu::IncludeOptions overrides;  // shader stand-ins (a slowed shader, a user's variant)
-  bool lab_scene = true;          // when ../shared/assets has it
+  gpu::IncludeOptions overrides;  // shader stand-ins (a slowed shader, a variant of one's own)
+  bool lab_scene = true;          // when the shared assets have it
 };
 
-// Registers every benchmark of the matrix; the GL context must exist and outlive the run.
-void registerFrameBenchmarks(const FrameBenchOptions& options);
+// Registers every benchmark; the GL context must exist and outlive the run. Returns a line about
+// the lab's scene (registered, or why not).
+std::string registerFrameBenchmarks(const FrameBenchOptions& options);
+
+// Frees the renderers the benchmarks made (their GL objects); call before the context goes.
+void releaseFrameBenchmarks();
+
+// Google Benchmark context entries of a frame run: the GL renderer and version, llvmpipe's
+// LP_NUM_THREADS (as set, and what it means), the bake size.
+void addFrameBenchContext(const gpu::GpuInfo& gpu, const FrameBenchOptions& options);
+
+// The matrix's headline figures from a run's JSON: each map's frame cost as a ratio to no maps
+// (geometric mean over roughness and resolution), cost per megapixel at each resolution, and
+// cost against triangles.
+void printFrameSummary(std::ostream& out, const std::map<std::string, BenchmarkRuns>& runs);
 
 }  // namespace pbrcheck::bench

@@ -71,6 +71,20 @@ struct RenderOptions {
 void addRenderCommand(CLI::App& app, RenderOptions& options);
 int runRender(const RenderOptions& options);
 
+struct BenchOptions {
+  GpuOptions gpu;
+  std::string filter;
+  int repetitions = 5;
+  double min_time = 0.1;
+  std::string out, baseline;
+  double alpha = 0.05, min_change = 0.05;
+  int bake_size = 256;
+  bool no_lab = false, list = false, no_color = false, no_interleave = false;
+  std::vector<std::string> shaders;
+};
+void addBenchCommand(CLI::App& app, BenchOptions& options);
+int runBench(const BenchOptions& options);
+
 struct DevicesOptions {};
 void addDevicesCommand(CLI::App& app, DevicesOptions& options);
 int runDevices(const DevicesOptions& options);

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   cli::addBakeCommand(app, bake);
   cli::RenderOptions render;
   cli::addRenderCommand(app, render);
+  cli::BenchOptions bench;
+  cli::addBenchCommand(app, bench);
   cli::DevicesOptions devices;
   cli::addDevicesCommand(app, devices);
 
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "validate") return cli::runValidate(validate);
       if (sub->get_name() == "bake") return cli::runBake(bake);
       if (sub->get_name() == "render") return cli::runRender(render);
+      if (sub->get_name() == "bench") return cli::runBench(bench);
       if (sub->get_name() == "devices") return cli::runDevices(devices);
     }
   } catch (const InputError& e) {

@@ -67,3 +67,5 @@ add_custom_target(update_goldens
   COMMAND ${CMAKE_SOURCE_DIR}/tests/goldens/update.sh $<TARGET_FILE:pbrcheck>
   DEPENDS pbrcheck USES_TERMINAL
   COMMENT "Regenerating tests/goldens/*.png")
+pbrcheck_test(bench_cli_test bench_cli_test.cpp)
+add_dependencies(bench_cli_test pbrcheck)

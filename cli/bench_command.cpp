@@ -1,0 +1,171 @@
+// `pbrcheck bench`: the frame-cost matrix (bench/frame_benchmarks.h) through Google Benchmark,
+// its JSON (Google Benchmark's own format, readable by its tools/compare.py), the headline
+// summary, and the comparison with a baseline run (bench/compare.h): exit 1 on a regression.
+#include <benchmark/benchmark.h>
+#include <regex.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "bench/compare.h"
+#include "bench/frame_benchmarks.h"
+#include "cli/commands.h"
+#include "gpu/context.h"
+#include "io/error.h"
+#include "io/files.h"
+
+namespace pbrcheck::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Google Benchmark matches filters as POSIX extended regular expressions.
+void checkFilter(const std::string& filter) {
+  regex_t re;
+  const int err = regcomp(&re, filter.c_str(), REG_EXTENDED | REG_NOSUB);
+  if (err != 0) {
+    char msg[256];
+    regerror(err, &re, msg, sizeof msg);
+    throw InputError("--filter " + filter + ": not a regular expression: " + msg);
+  }
+  regfree(&re);
+}
+
+// The run's JSON goes to a temporary file beside its destination, renamed into place once
+// complete (no half-written file), or to a temporary folder when it is not kept.
+struct RunFile {
+  fs::path temp, destination;
+  explicit RunFile(const std::string& out) {
+    if (!out.empty()) {
+      destination = fs::absolute(out);
+      std::error_code ec;
+      if (!fs::is_directory(destination.parent_path(), ec))
+        throw InputError(out + ": cannot write --out: folder " +
+                         destination.parent_path().string() + " does not exist");
+      temp = destination;
+      temp += ".tmp-" + std::to_string(::getpid());
+    } else {
+      temp = fs::temp_directory_path() / ("pbrcheck_bench_" + std::to_string(::getpid()) + ".json");
+    }
+  }
+  ~RunFile() {
+    std::error_code ec;
+    fs::remove(temp, ec);
+  }
+  void keep() const {
+    if (!destination.empty()) fs::rename(temp, destination);
+  }
+};
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, BenchOptions& o) {
+  CLI::App* sub = app.add_subcommand(
+      "bench",
+      "Benchmark frame cost over roughness x map combinations x resolution (Google Benchmark), "
+      "with the sphere's tessellation and the lab's scene; compare with a baseline run");
+  addGpuOptions(*sub, o.gpu);
+  sub->add_option("--filter", o.filter,
+                  "Benchmarks to run (a regular expression, Google Benchmark's filter), e.g. "
+                  "'Frame/(none|all)/r0.50/'; all by default (--list)");
+  sub->add_option("--repetitions", o.repetitions,
+                  "Repetitions of each benchmark (the samples of the baseline comparison)")
+      ->check(CLI::Range(1, 1000));
+  sub->add_option("--min-time", o.min_time,
+                  "Minimum time of each repetition in seconds (Google Benchmark's min_time)")
+      ->check(CLI::Range(0.0, 60.0));
+  sub->add_option("--out", o.out, "Write the run as Google Benchmark JSON (every repetition)");
+  sub->add_option("--baseline", o.baseline,
+                  "Compare with a stored run (Google Benchmark JSON, e.g. a previous --out): a "
+                  "table of deltas; exit 1 on a regression");
+  sub->add_option("--alpha", o.alpha,
+                  "Significance level of the two-sided Mann-Whitney U test (default 0.05)")
+      ->check(CLI::Range(1e-6, 0.5));
+  sub->add_option("--min-change", o.min_change,
+                  "Smallest relative change of the median that counts (default 0.05: 5%)")
+      ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--bake-size", o.bake_size, "Face size of the environment's bake (default 256)");
+  sub->add_flag("--no-lab", o.no_lab, "Leave out the lab's scene (scenes/lab.json)");
+  sub->add_flag("--list", o.list, "List the benchmarks and exit");
+  sub->add_flag("--no-interleave", o.no_interleave,
+                "Run each benchmark's repetitions together instead of interleaving them at random "
+                "with the others'");
+  sub->add_flag("--no-color", o.no_color, "No colours in the delta table");
+  addShaderOption(*sub, o.shaders);
+}
+
+int runBench(const BenchOptions& o) {
+  // Every input is checked before the GPU is touched.
+  if (!o.filter.empty()) checkFilter(o.filter);
+  std::map<std::string, bench::BenchmarkRuns> baseline;
+  if (!o.baseline.empty()) baseline = bench::readBenchmarkJson(o.baseline);
+  bench::FrameBenchOptions options;
+  options.bake_size = o.bake_size;
+  options.overrides = shaderOverrides(o.shaders);
+  options.lab_scene = !o.no_lab;
+  const RunFile file(o.out);
+
+  std::vector<std::string> args = {"pbrcheck bench"};
+  if (!o.filter.empty()) args.push_back("--benchmark_filter=" + o.filter);
+  if (o.list) {
+    args.push_back("--benchmark_list_tests=true");
+  } else {
+    args.push_back("--benchmark_repetitions=" + std::to_string(o.repetitions));
+    args.push_back("--benchmark_min_time=" + std::to_string(o.min_time));
+    args.push_back("--benchmark_display_aggregates_only=true");
+    // Repetitions of different benchmarks in random order, so that the machine's drift over the
+    // run does not bias one benchmark against another.
+    if (!o.no_interleave) args.push_back("--benchmark_enable_random_interleaving=true");
+    args.push_back("--benchmark_out=" + file.temp.string());
+    args.push_back("--benchmark_out_format=json");
+  }
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  int argc = static_cast<int>(argv.size());
+  benchmark::Initialize(&argc, argv.data());
+
+  auto ctx = gpu::Context::create({.device = o.gpu.device});
+  const std::string lab = bench::registerFrameBenchmarks(options);
+  bench::addFrameBenchContext(ctx->info(), options);
+  if (!o.list)
+    std::cout << "GPU: " << ctx->info().renderer << " | " << ctx->info().version << " ["
+              << ctx->info().platform << "]\n"
+              << lab << "\n"
+              << std::flush;
+  const size_t ran = benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  bench::releaseFrameBenchmarks();
+  if (ran == 0)
+    throw InputError("--filter " + o.filter + ": no benchmark matches (see pbrcheck bench --list)");
+  if (o.list) return kExitPass;
+
+  const auto runs = bench::readBenchmarkJson(file.temp);
+  file.keep();
+  std::cout << "\n";
+  bench::printFrameSummary(std::cout, runs);
+  if (!file.destination.empty())
+    std::cout << "Run written to " << file.destination.string() << "\n";
+  if (o.baseline.empty()) return kExitPass;
+
+  bench::CompareOptions compare;
+  compare.alpha = o.alpha;
+  compare.min_relative_change = o.min_change;
+  const auto deltas = bench::compareRuns(baseline, runs, compare);
+  std::cout << "\nAgainst the baseline " << o.baseline << " (two-sided Mann-Whitney U at alpha "
+            << o.alpha << ", and a change of the median beyond " << 100.0 * o.min_change << "%):\n";
+  bench::printDeltas(std::cout, deltas, !o.no_color && ::isatty(STDOUT_FILENO));
+  int regressions = 0, improvements = 0, compared = 0;
+  for (const auto& d : deltas) {
+    if (d.missing) continue;
+    ++compared;
+    regressions += d.regression ? 1 : 0;
+    improvements += d.improvement ? 1 : 0;
+  }
+  std::cout << "bench: " << (regressions ? "REGRESSION" : "no regression") << " (" << compared
+            << " compared, " << regressions << " regressed, " << improvements << " improved)\n";
+  return regressions ? kExitCheckFailed : kExitPass;
+}
+
+}  // namespace pbrcheck::cli

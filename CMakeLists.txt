@@ -101,12 +101,14 @@ pbrcheck_library(pbrcheck_reports reports/validate_report.cpp reports/ibl_report
 add_dependencies(pbrcheck_reports pbrcheck_version)
 target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
 
-# cli/: the pbrcheck command.
+# cli/: the pbrcheck command, and its progress bar (a library of its own for the tests).
+pbrcheck_library(pbrcheck_progress cli/progress.cpp)
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
                cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp
                cli/bench_command.cpp)
 target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
-target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_framebench CLI11::CLI11)
+target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_framebench pbrcheck_progress
+                      CLI11::CLI11)
 
 # --- Tests and benchmarks ------------------------------------------------------------------
 enable_testing()

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "gpu/context.h"
 #include "ibl/bake.h"
 #include "ibl/bake_output.h"
@@ -84,7 +85,16 @@ int runBake(const BakeOptions& o) {
               << "Environment: " << o.environment << " (" << env.width << " x " << env.height
               << ")\n";
   ibl::Baker baker(p);
-  const ibl::BakeResult result = baker.bake(env);
+  // A stage counter: the stages differ too much in cost for an estimate of the time left.
+  const int stages = static_cast<int>(ibl::kBakeStages.size());
+  Progress bar(std::string("bake: ") + ibl::kBakeStages[0], stages,
+               {.quiet = o.quiet, .eta = false});
+  bar.update(0);
+  const ibl::BakeResult result = baker.bake(env, [&](int done) {
+    bar.setLabel(done < stages ? std::string("bake: ") + ibl::kBakeStages[done] : "bake");
+    bar.update(done);
+  });
+  bar.finish();
   const auto files =
       ibl::writeBake(o.output, result, o.environment, env, ctx->info(), {.float32 = o.float32});
   if (!o.quiet) {

@@ -5,13 +5,18 @@
 #include <regex.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
 
 #include "bench/compare.h"
 #include "bench/frame_benchmarks.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "gpu/context.h"
 #include "io/error.h"
 #include "io/files.h"
@@ -57,6 +62,54 @@ struct RunFile {
   void keep() const {
     if (!destination.empty()) fs::rename(temp, destination);
   }
+};
+
+// Stops the run before it starts: RunSpecifiedBenchmarks then only returns how many benchmarks
+// the filter matches (Google Benchmark's ReportContext contract).
+class CountOnlyReporter : public benchmark::BenchmarkReporter {
+ public:
+  CountOnlyReporter() {
+    SetOutputStream(&sink_);
+    SetErrorStream(&sink_);
+  }
+  bool ReportContext(const Context&) override { return false; }
+  void ReportRuns(const std::vector<Run>&) override {}
+
+ private:
+  std::ostringstream sink_;
+};
+
+// The display reporter Google Benchmark would have used, its table unchanged on stdout, and the
+// progress bar on stderr: cleared before each group of rows, then advanced by the repetitions of
+// the benchmark reported (Google Benchmark 1.7 reports a benchmark after its last repetition).
+class ProgressReporter : public benchmark::BenchmarkReporter {
+ public:
+  // The default display reporter is ours to free (RunSpecifiedBenchmarks frees the one it makes).
+  explicit ProgressReporter(Progress& progress)
+      : inner_(benchmark::CreateDefaultDisplayReporter()), progress_(progress) {}
+  bool ReportContext(const Context& context) override {
+    progress_.clear();
+    return inner_->ReportContext(context);
+  }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    progress_.clear();
+    inner_->ReportRuns(runs);
+    inner_->GetOutputStream() << std::flush;
+    int64_t repetitions = 0;  // a benchmark's runs, or its aggregates only, are reported
+    for (const auto& r : runs)
+      if (reported_.insert(r.run_name.str()).second)
+        repetitions += std::max<int64_t>(1, r.repetitions);
+    progress_.advance(repetitions);
+  }
+  void Finalize() override {
+    progress_.finish();
+    inner_->Finalize();
+  }
+
+ private:
+  std::unique_ptr<benchmark::BenchmarkReporter> inner_;
+  Progress& progress_;
+  std::set<std::string> reported_;
 };
 
 }  // namespace
@@ -134,7 +187,16 @@ int runBench(const BenchOptions& o) {
               << ctx->info().platform << "]\n"
               << lab << "\n"
               << std::flush;
-  const size_t ran = benchmark::RunSpecifiedBenchmarks();
+  // The bar counts repetitions as Google Benchmark reports them: a benchmark's all at once, after
+  // its last. Interleaved, most benchmarks end late in the run, so the time left is shown only
+  // with --no-interleave.
+  Progress bar("bench", 0, {.quiet = o.list, .eta = o.no_interleave});
+  if (bar.enabled()) {
+    CountOnlyReporter count;
+    bar.setTotal(static_cast<int64_t>(benchmark::RunSpecifiedBenchmarks(&count)) * o.repetitions);
+  }
+  ProgressReporter reporter(bar);
+  const size_t ran = benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   bench::releaseFrameBenchmarks();
   if (ran == 0)

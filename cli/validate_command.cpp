@@ -7,6 +7,7 @@
 #include "check/mutation.h"
 #include "check/sweep.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "gpu/context.h"
 #include "ibl/environments.h"
 #include "io/error.h"
@@ -162,7 +163,10 @@ int runValidate(const ValidateOptions& o) {
 
   const auto t0 = std::chrono::steady_clock::now();
   check::BrdfKernel kernel(brdf);
-  run.comparison = check::checkBrdf(kernel, sweep, model);
+  Progress bar("BRDF sweep", sweep.count, {.quiet = o.quiet});
+  run.comparison = check::checkBrdf(kernel, sweep, model, 1 << 18,
+                                    [&](int64_t done, int64_t) { bar.update(done); });
+  bar.finish();
   run.seconds_brdf = secondsSince(t0);
   if (!o.quiet) {
     reports::printTermTable(out, run.comparison);
@@ -174,8 +178,13 @@ int runValidate(const ValidateOptions& o) {
   if (mutants) {
     run.ran_mutants = true;
     const auto t1 = std::chrono::steady_clock::now();
-    for (const auto& m : mutants->mutants)
+    Progress mutant_bar("BRDF mutants", static_cast<int64_t>(mutants->mutants.size()),
+                        {.quiet = o.quiet});
+    for (const auto& m : mutants->mutants) {
       run.mutants.push_back(check::runMutant(brdf, m, sweep, model));
+      mutant_bar.advance();
+    }
+    mutant_bar.finish();
     run.seconds_mutants = secondsSince(t1);
     if (!o.quiet) {
       reports::printMutationTable(out, run.mutants);

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include <bit>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 
@@ -40,16 +41,20 @@ void dispatch(const gpu::Program& p, int x, int y, int z, int local_x, int local
 
 class StageClock {
  public:
-  explicit StageClock(std::vector<StageTiming>& out) : out_(out) {}
+  StageClock(std::vector<StageTiming>& out, const BakeProgress& progress)
+      : out_(out), progress_(progress) {}
   void mark(const std::string& stage) {
     glFinish();
     const auto now = std::chrono::steady_clock::now();
+    assert(out_.size() < kBakeStages.size() && stage == kBakeStages[out_.size()]);
     out_.push_back({stage, std::chrono::duration<double, std::milli>(now - last_).count()});
     last_ = now;
+    if (progress_) progress_(static_cast<int>(out_.size()));
   }
 
  private:
   std::vector<StageTiming>& out_;
+  const BakeProgress& progress_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
@@ -143,14 +148,14 @@ Baker::Baker(const BakeParams& params, const gpu::IncludeOptions& overrides) : p
   }
 }
 
-BakeResult Baker::bake(const Image& equirect) {
+BakeResult Baker::bake(const Image& equirect, const BakeProgress& progress) {
   if (equirect.channels < 3) throw InputError("bake: the environment image needs RGB channels");
   BakeResult r;
   r.params = params_;
   r.layout = bakeLayout(params_, equirect.width, equirect.height);
   const BakeLayout& L = r.layout;
   const auto t0 = std::chrono::steady_clock::now();
-  StageClock clock(r.timings);
+  StageClock clock(r.timings, progress);
 
   // Inputs, at the start of the buffer: the image, the texel solid angles of every source level,
   // and the directions and solid angles of the irradiance source's texels, in double, rounded once.

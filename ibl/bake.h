@@ -6,6 +6,8 @@
 
 #include <glm/vec4.hpp>
 
+#include <array>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -58,6 +60,13 @@ struct BakeLayout {
   int64_t total = 0;
 };
 
+// The stages of a bake, in order, as BakeResult::timings names them.
+inline constexpr std::array<const char*, 8> kBakeStages = {
+    "upload", "equirect-to-cube", "source-pyramid", "prefilter-tables", "prefilter", "irradiance",
+    "dfg",    "readback"};
+// Told after each stage how many of kBakeStages are done (for a progress bar).
+using BakeProgress = std::function<void(int stages_done)>;
+
 struct StageTiming {
   std::string stage;
   double ms = 0.0;
@@ -83,7 +92,7 @@ class Baker {
   // Compiles the bake kernels; `overrides` replace included files (mutants). ShaderError if a
   // kernel does not compile.
   explicit Baker(const BakeParams& params, const gpu::IncludeOptions& overrides = {});
-  BakeResult bake(const Image& equirect);
+  BakeResult bake(const Image& equirect, const BakeProgress& progress = {});
 
   // Binds the environment buffer of the last bake, still on the GPU, where ibl/cubemap.glsl
   // reads and writes it (binding and texture unit PBR_ENV_BINDING), for shading kernels.

@@ -69,3 +69,5 @@ add_custom_target(update_goldens
   COMMENT "Regenerating tests/goldens/*.png")
 pbrcheck_test(bench_cli_test bench_cli_test.cpp)
 add_dependencies(bench_cli_test pbrcheck)
+pbrcheck_test(progress_test progress_test.cpp)
+target_link_libraries(progress_test PRIVATE pbrcheck_progress)

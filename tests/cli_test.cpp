@@ -148,5 +148,21 @@ TEST_F(Cli, DevicesAreListed) {
   EXPECT_NE(r.out.find("surfaceless"), std::string::npos) << r.out;
 }
 
+// The progress bar (cli/progress.h) draws on a terminal only: piped, stderr has none of it;
+// PBRCHECK_PROGRESS=1 draws it through the pipe too, on stderr, and --quiet silences it still.
+TEST_F(Cli, ProgressBarOnlyOnATerminalOrWhenForced) {
+  const auto piped = runPbrcheck("validate" + kFast, "env -u PBRCHECK_PROGRESS");
+  EXPECT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.err.find('\r'), std::string::npos) << piped.err;
+  const auto forced = runPbrcheck("validate" + kFast, "PBRCHECK_PROGRESS=1");
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(forced.err.find("\rBRDF sweep ["), std::string::npos) << forced.err;
+  EXPECT_NE(forced.err.find("100% 20000/20000"), std::string::npos) << forced.err;
+  EXPECT_EQ(forced.out.find('\r'), std::string::npos) << "the bar stays off stdout";
+  const auto quiet = runPbrcheck("validate --quiet" + kFast, "PBRCHECK_PROGRESS=1");
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find('\r'), std::string::npos) << quiet.err;
+}
+
 }  // namespace
 }  // namespace pbrcheck

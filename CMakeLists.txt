@@ -97,17 +97,21 @@ target_link_libraries(pbrcheck_benchcompare PUBLIC pbrcheck_io)
 
 # reports/: results as JSON and tables.
 pbrcheck_library(pbrcheck_reports reports/validate_report.cpp reports/ibl_report.cpp
-                 reports/frame_report.cpp)
+                 reports/frame_report.cpp reports/validate_output.cpp)
 add_dependencies(pbrcheck_reports pbrcheck_version)
 target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
+# pbrcheck report: the HTML report of result sets (plots by reports/plots.py, matplotlib).
+pbrcheck_library(pbrcheck_htmlreport reports/html.cpp reports/report_inputs.cpp
+                 reports/html_report.cpp)
+target_link_libraries(pbrcheck_htmlreport PUBLIC pbrcheck_reports pbrcheck_benchcompare)
 
 # cli/: the pbrcheck command, and its progress bar (a library of its own for the tests).
 pbrcheck_library(pbrcheck_progress cli/progress.cpp)
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
                cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp
-               cli/bench_command.cpp)
+               cli/bench_command.cpp cli/report_command.cpp)
 target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
-target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_framebench pbrcheck_progress
+target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_htmlreport pbrcheck_framebench pbrcheck_progress
                       CLI11::CLI11)
 
 # --- Tests and benchmarks ------------------------------------------------------------------

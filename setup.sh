@@ -16,6 +16,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtbb-dev libtinygltf-dev libpcg-cpp-dev
   # headless OpenGL: libepoxy loads GL and EGL; Mesa gives the surfaceless platform and llvmpipe
   libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri
+  # reports: plots by matplotlib; the browser test opens the report in headless Chromium
+  python3 python3-matplotlib chromium fonts-dejavu-core
 )
 
 missing=()

@@ -190,6 +190,7 @@ std::string verdict(const BenchmarkDelta& d) {
   if (d.missing) return "missing";
   if (d.regression) return "REGRESSION";
   if (d.improvement) return "improvement";
+  if (d.too_few) return "too few repetitions";
   return "";
 }
 
@@ -238,6 +239,13 @@ double mannWhitneyPValue(const std::vector<double>& a, const std::vector<double>
   return asymptoticPValue(u, m, n, r.tie_term);
 }
 
+double smallestPValue(int m, int n) {
+  if (m <= 0 || n <= 0) return 1.0;
+  double orderings = 1.0;  // C(m + n, m), built as a product that stays exact for small m, n
+  for (int k = 1; k <= m; ++k) orderings = orderings * (n + k) / k;
+  return std::min(1.0, 2.0 / orderings);
+}
+
 std::vector<BenchmarkDelta> compareRuns(const std::map<std::string, BenchmarkRuns>& baseline,
                                         const std::map<std::string, BenchmarkRuns>& current,
                                         const CompareOptions& options) {
@@ -260,6 +268,7 @@ std::vector<BenchmarkDelta> compareRuns(const std::map<std::string, BenchmarkRun
     if (!d.missing) {
       d.relative_change = relativeChange(d.baseline_median_ns, d.current_median_ns);
       d.p_value = mannWhitneyPValue(old_runs.real_ns, new_runs.real_ns);
+      d.too_few = smallestPValue(d.baseline_n, d.current_n) >= options.alpha;
       const bool significant = d.p_value < options.alpha;
       d.regression = significant && d.relative_change > options.min_relative_change;
       d.improvement = significant && d.relative_change < -options.min_relative_change;

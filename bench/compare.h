@@ -41,7 +41,13 @@ struct BenchmarkDelta {
   double p_value = 1.0;
   bool regression = false, improvement = false;  // significant and beyond the minimum change
   bool missing = false;                          // in the baseline only, or in the run only
+  // So few repetitions that no outcome reaches p < alpha: the smallest two-sided p-value of
+  // m and n repetitions, 2 / C(m + n, m) (every a above every b), is alpha or more.
+  bool too_few = false;
 };
+
+// 2 / C(m + n, m), at most 1: the smallest p-value mannWhitneyPValue can give for m and n values.
+double smallestPValue(int m, int n);
 
 std::vector<BenchmarkDelta> compareRuns(const std::map<std::string, BenchmarkRuns>& baseline,
                                         const std::map<std::string, BenchmarkRuns>& current,

@@ -14,6 +14,7 @@
 #include "gpu/shader_library.h"
 #include "io/error.h"
 #include "render/renderer.h"
+#include "reports/validate_report.h"
 #include "scene/scene.h"
 
 namespace pbrcheck::bench {
@@ -166,6 +167,8 @@ void addFrameBenchContext(const gpu::GpuInfo& gpu, const FrameBenchOptions& o) {
                                 : "unset (llvmpipe uses one thread per core: " +
                                       std::to_string(std::thread::hardware_concurrency()) + ")");
   benchmark::AddCustomContext("bake_size", std::to_string(o.bake_size));
+  if (!reports::commandLine().empty())
+    benchmark::AddCustomContext("command", reports::commandLine());
   benchmark::AddCustomContext("time", "wall time of one frame after glFinish (manual time)");
 }
 
@@ -175,9 +178,12 @@ void printFrameSummary(std::ostream& out, const std::map<std::string, BenchmarkR
     if (it == runs.end()) it = runs.find(name);
     return it == runs.end() ? NAN : median(it->second.real_ns) / 1e6;
   };
+  // Each section is printed only where the run (a --filter) measured something for it.
+  auto section = [&out](const char* title, const std::string& body) {
+    if (!body.empty()) out << title << "\n" << body;
+  };
   char line[256];
-  out << "Frame cost of each map, as a ratio to no maps (geometric mean over the roughness and "
-         "resolution run):\n";
+  std::string body;
   for (const auto& maps : kMapCases) {
     double log_sum = 0.0;
     int n = 0;
@@ -192,31 +198,39 @@ void printFrameSummary(std::ostream& out, const std::map<std::string, BenchmarkR
     if (n == 0) continue;
     std::snprintf(line, sizeof line, "  %-13s %6.3f  (%d cases)\n", maps.name,
                   std::exp(log_sum / n), n);
-    out << line;
+    body += line;
   }
-  out << "Cost against pixels (every map, roughness 0.5):\n";
+  section(
+      "Frame cost of each map, as a ratio to no maps (geometric mean over the roughness and "
+      "resolution run):",
+      body);
+  body.clear();
   for (const auto& [w, h] : kResolutions) {
     const double t = ms("Frame/all/r0.50/" + resolution(w, h));
     if (!std::isfinite(t)) continue;
     std::snprintf(line, sizeof line, "  %-10s %8.2f ms  %7.2f Mpix/s  %7.3f ms per Mpix\n",
                   resolution(w, h).c_str(), t, w * h / 1e3 / t, t / (w * h / 1e6));
-    out << line;
+    body += line;
   }
-  out << "Cost against triangles (every map, 1280x720):\n";
+  section("Cost against pixels (every map, roughness 0.5):", body);
+  body.clear();
   for (int segments : kSegments) {
     const double t = ms("Frame/tessellation/" + std::to_string(segments) + "/1280x720");
     if (!std::isfinite(t)) continue;
     const double triangles = 2.0 * segments * (segments / 2 - 1);
     std::snprintf(line, sizeof line, "  %5d segments %9.0f triangles %8.2f ms\n", segments,
                   triangles, t);
-    out << line;
+    body += line;
   }
+  section("Cost against triangles (every map, 1280x720):", body);
+  body.clear();
   for (const auto& [w, h] : kResolutions) {
     const double t = ms("Frame/lab/" + resolution(w, h));
     if (!std::isfinite(t)) continue;
-    std::snprintf(line, sizeof line, "Lab scene %-10s %8.2f ms\n", resolution(w, h).c_str(), t);
-    out << line;
+    std::snprintf(line, sizeof line, "  %-10s %8.2f ms\n", resolution(w, h).c_str(), t);
+    body += line;
   }
+  section("Lab scene:", body);
 }
 
 }  // namespace pbrcheck::bench

@@ -2,6 +2,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include <glm/geometric.hpp>
+
+#include <algorithm>
 #include <cstdio>
 #include <regex>
 #include <sstream>
@@ -116,6 +119,8 @@ void compareSample(int64_t i, const BrdfSample& s, const BrdfGpuResult& g,
                    const ref::BrdfModel& model, std::vector<TermAccumulator>& acc) {
   const Vec3<G> N = v3(s.N), V = v3(s.V), L = v3(s.L), P = v3(s.P);
   const ref::MatProps<G> mat = materialOf(s);
+  const double NoV = std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
+  for (auto& a : acc) a.setProfileContext(s.color_roughness.w, NoV);
 
   const auto sv = ref::computeSceneVectors(N, V, L, model);
   auto& vec = acc[kVectors];

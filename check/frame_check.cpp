@@ -1,7 +1,5 @@
 #include "check/frame_check.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <cmath>
@@ -109,6 +107,10 @@ FrameComparison checkFrame(const render::Frame& f, const render::Renderer& rende
   out.error.height = h;
   out.error.channels = 1;
   out.error.pixels.assign(static_cast<size_t>(w) * h, 0.0f);
+  out.reference.width = w;
+  out.reference.height = h;
+  out.reference.channels = 3;
+  out.reference.pixels.assign(static_cast<size_t>(w) * h * 3, 0.0f);
 
   std::vector<TermAccumulator> rows = makeRows();
   accumulateInOrder(rows, out.pixels, 1024, [&](int64_t i, std::vector<TermAccumulator>& acc) {
@@ -122,6 +124,14 @@ FrameComparison checkFrame(const render::Frame& f, const render::Renderer& rende
     };
     const auto& rec = f.records[static_cast<size_t>(i)];
     const glm::vec4 linear(f.linear.at(x, y, 0), f.linear.at(x, y, 1), f.linear.at(x, y, 2), 1.0f);
+    Vec3<G> reference_linear = v3(linear);
+    auto keepReference = [&] {
+      const auto shown = ref::displayColor(reference_linear, G(double(s.post.exposure)),
+                                           static_cast<ref::ToneMap>(s.post.tone_mapping),
+                                           static_cast<ref::DisplayGamma>(s.post.gamma));
+      for (int c = 0; c < 3; ++c)
+        out.reference.pixels[static_cast<size_t>(3 * i + c)] = static_cast<float>(shown[c].value);
+    };
 
     // The display image from the GPU's own linear image.
     const auto display = ref::displayColor(v3(linear), G(double(s.post.exposure)),
@@ -133,7 +143,7 @@ FrameComparison checkFrame(const render::Frame& f, const render::Renderer& rende
 
     if (rec.position.w == 0.0f) {  // background: the skybox (or nothing)
       const auto& sky = f.sky[static_cast<size_t>(i)];
-      if (sky.direction == glm::vec4(0.0f)) return;  // no skybox drawn
+      if (sky.direction == glm::vec4(0.0f)) return keepReference();  // no skybox drawn
       const G fx(double(x) + 0.5), fy(double(h - 1 - y) + 0.5);
       const glm::vec<4, G, glm::defaultp> ndc_near{fx / G(double(w)) * G(2.0) - G(1.0),
                                                    fy / G(double(h)) * G(2.0) - G(1.0), G(-1.0),
@@ -144,8 +154,10 @@ FrameComparison checkFrame(const render::Frame& f, const render::Renderer& rende
       const Vec3<G> dir =
           ref::normalize(Vec3<G>{fr.x, fr.y, fr.z} / fr.w - Vec3<G>{n.x, n.y, n.z} / n.w);
       addVec(kSkybox, 0, sky.direction, dir);
-      addVec(kSkybox, 3, sky.color,
-             ref::pyramidSampleLevel(env, ibl.prefiltered, v3(sky.direction), 0) * env_intensity);
+      const Vec3<G> sky_ref =
+          ref::pyramidSampleLevel(env, ibl.prefiltered, v3(sky.direction), 0) * env_intensity;
+      addVec(kSkybox, 3, sky.color, sky_ref);
+      reference_linear = sky_ref;
     } else {
       const auto& d = draws.at(static_cast<size_t>(rec.position.w) - 1);
       const Vec3<G> P = v3(rec.position), N = v3(rec.normal);
@@ -207,7 +219,12 @@ FrameComparison checkFrame(const render::Frame& f, const render::Renderer& rende
       const auto color = ref::combineLighting(v3(rec.direct), v3(rec.ibl), gm);
       addVec(kColor, 0, rec.color, Vec3<G>(color));
       add(kColor, 3, rec.color.w, color.w);
+      const auto lit_color = ref::combineLighting(lit.direct, lit.ibl, gm);
+      for (int c = 0; c < 3; ++c)
+        reference_linear[c] = G(double(linear[c]) +
+                                double(rec.color.w) * (lit_color[c].value - double(rec.color[c])));
     }
+    keepReference();
     out.error.pixels[static_cast<size_t>(i)] = static_cast<float>(std::min(worst, 1e30));
   });
   for (const auto& a : rows) {
@@ -233,17 +250,7 @@ Image errorHeatMap(const Image& error) {
   for (float& v : scaled.pixels)
     v = static_cast<float>((std::clamp(std::log10(std::max(v, 1e-12f)), -4.0f, 1.0f) + 4.0f) /
                            5.0f);
-  OIIO::ImageBuf src(OIIO::ImageSpec(scaled.width, scaled.height, 1, OIIO::TypeDesc::FLOAT),
-                     scaled.pixels.data());
-  const OIIO::ImageBuf heat = OIIO::ImageBufAlgo::color_map(src, 0, "inferno");
-  Image out;
-  out.width = scaled.width;
-  out.height = scaled.height;
-  out.channels = 3;
-  out.pixels.resize(static_cast<size_t>(out.width) * out.height * 3);
-  heat.get_pixels(OIIO::ROI(0, out.width, 0, out.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
-                  out.pixels.data());
-  return out;
+  return colorMapped(scaled, "inferno");
 }
 
 }  // namespace pbrcheck::check

@@ -29,6 +29,11 @@ struct FrameComparison {
   int64_t pixels = 0, background = 0;
   // Per pixel, the largest |gpu - ref| / tolerance over every row (1 channel): below 1 passes.
   Image error;
+  // The frame as the reference computes it (RGB, display values), for looking at side by side:
+  // each surface pixel's colour from the reference's lighting on the GPU's material and shading
+  // normal, blended as the GPU blended it (linear + opacity (ref - gpu)), the background from the
+  // reference's skybox, then the reference's tone mapping and gamma.
+  Image reference;
   bool pass() const;
   const FrameRow* find(const std::string& term) const;
 };

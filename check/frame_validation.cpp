@@ -77,7 +77,9 @@ FrameValidation validateFrame(const scene::Scene& s, const render::RendererOptio
              " pixels");
   {
     render::Renderer renderer(s, options);
-    v.comparison = checkFrame(renderer.renderRecorded(), renderer, model);
+    const render::Frame frame = renderer.renderRecorded();
+    v.comparison = checkFrame(frame, renderer, model);
+    v.display = frame.display;
   }
   v.seconds = secondsSince(t0);
   if (mutants) {

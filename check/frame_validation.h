@@ -26,6 +26,7 @@ std::filesystem::path frameMutantsFile();  // render/mutants.json
 struct FrameValidation {
   int width = 0, height = 0;
   FrameComparison comparison;
+  Image display;  // the GPU's checked frame (RGB display values; every entity opaque)
   std::vector<MutantOutcome> mutants;
   double seconds = 0.0, seconds_mutants = 0.0;
   bool pass() const;  // the check passes and every mutant that ran was caught

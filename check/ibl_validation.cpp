@@ -129,6 +129,7 @@ IblValidation validateIbl(const IblValidationOptions& o, const ref::BrdfModel& m
         compareLookups(samples, lookups.run(samples, bake, baker, false), bake, false, model);
     eq.lookups_compensated = compensatedRows(
         compareLookups(samples, lookups.run(samples, bake, baker, true), bake, true, model));
+    eq.result = bake;
     v.equivalence.push_back(std::move(eq));
   }
 

@@ -36,6 +36,7 @@ struct IblEquivalence {
   std::string environment;
   IblComparison bake, lookups, lookups_compensated;
   double bake_ms = 0.0;
+  ibl::BakeResult result;  // the GPU's bake that was checked (for the report's images)
 };
 
 struct AccuracyCheck {

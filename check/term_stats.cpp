@@ -33,7 +33,43 @@ void keepWorse(WorstValue& mine, const WorstValue& other, bool by_ratio) {
   if (mine.sample < 0 || b > a) mine = other;
 }
 
+int profileBin(double x) {
+  if (!std::isfinite(x)) return -1;
+  return std::clamp(static_cast<int>(x * ErrorProfile::kBins), 0, ErrorProfile::kBins - 1);
+}
+
+void initProfile(ErrorProfile& p) {
+  if (!p.empty()) return;
+  p.max_ratio.assign(ErrorProfile::kBins, 0.0);
+  p.max_relative.assign(ErrorProfile::kBins, 0.0);
+  p.values.assign(ErrorProfile::kBins, 0);
+}
+
+void addToProfile(ErrorProfile& p, int bin, double ratio, double relative) {
+  if (bin < 0) return;
+  initProfile(p);
+  const auto b = static_cast<size_t>(bin);
+  p.max_ratio[b] = std::max(p.max_ratio[b], ratio);
+  p.max_relative[b] = std::max(p.max_relative[b], relative);
+  ++p.values[b];
+}
+
+void mergeProfile(ErrorProfile& mine, const ErrorProfile& other) {
+  if (other.empty()) return;
+  initProfile(mine);
+  for (size_t b = 0; b < mine.values.size(); ++b) {
+    mine.max_ratio[b] = std::max(mine.max_ratio[b], other.max_ratio[b]);
+    mine.max_relative[b] = std::max(mine.max_relative[b], other.max_relative[b]);
+    mine.values[b] += other.values[b];
+  }
+}
+
 }  // namespace
+
+void TermAccumulator::setProfileContext(double roughness, double NoV) {
+  roughness_bin_ = profileBin(roughness);
+  NoV_bin_ = profileBin(NoV);
+}
 
 double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {
   const double gpu = gpu_f;
@@ -74,6 +110,8 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
   ++histogram_[bin];
   keepWorse(s_.worst, w, true);
   keepWorse(s_.worst_relative, w, false);
+  addToProfile(s_.by_roughness, roughness_bin_, w.ratio, w.relative);
+  addToProfile(s_.by_NoV, NoV_bin_, w.ratio, w.relative);
   return w.ratio;
 }
 
@@ -93,6 +131,8 @@ void TermAccumulator::merge(const TermAccumulator& o) {
   if (o.s_.worst.sample >= 0) keepWorse(s_.worst, o.s_.worst, true);
   if (o.s_.worst_relative.sample >= 0) keepWorse(s_.worst_relative, o.s_.worst_relative, false);
   for (size_t b = 0; b < histogram_.size(); ++b) histogram_[b] += o.histogram_[b];
+  mergeProfile(s_.by_roughness, o.s_.by_roughness);
+  mergeProfile(s_.by_NoV, o.s_.by_NoV);
 }
 
 TermStats TermAccumulator::finish() const {

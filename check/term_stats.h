@@ -32,6 +32,16 @@ struct WorstValue {
   double relative = 0.0;
 };
 
+// The largest error over the tolerance and the largest relative error in equal bins of one
+// parameter of the configurations over [0, 1] (perceptual roughness, or NoV): where a term's error
+// lives. Empty where the check gives no parameter values.
+struct ErrorProfile {
+  static constexpr int kBins = 20;
+  std::vector<double> max_ratio, max_relative;
+  std::vector<int64_t> values;
+  bool empty() const { return values.empty(); }
+};
+
 struct TermStats {
   std::string term;
   std::vector<std::string> components;
@@ -47,6 +57,7 @@ struct TermStats {
   double max_bound_ratio = 0.0;  // largest |gpu - ref| / allowed: below 1 passes
   WorstValue worst;              // largest bound ratio
   WorstValue worst_relative;     // largest relative error
+  ErrorProfile by_roughness, by_NoV;
 
   bool pass() const { return failures == 0; }
 };
@@ -59,6 +70,9 @@ class TermAccumulator {
   // Returns |gpu - ref| / tolerance (0 where both are the same non-finite value, inf where only
   // one is non-finite).
   double add(int64_t sample, int component, float gpu, ref::GlslFloat ref);
+  // The roughness and NoV of the configuration whose values come next, for the error profiles
+  // (values added before any call are left out of them).
+  void setProfileContext(double roughness, double NoV);
   void merge(const TermAccumulator& later);
   TermAccumulator emptyCopy() const { return TermAccumulator(s_.term, s_.components); }
   TermStats finish() const;
@@ -72,6 +86,7 @@ class TermAccumulator {
   static constexpr int kBinsPerDecade = 64;
   static constexpr int kMinExponent = -16, kMaxExponent = 4;
   std::vector<int64_t> histogram_;
+  int roughness_bin_ = -1, NoV_bin_ = -1;
 };
 
 // Runs add(k, rows) for k in [0, count) in parallel chunks, each into its own copy of `rows`,

@@ -112,6 +112,9 @@ class ProgressReporter : public benchmark::BenchmarkReporter {
   std::set<std::string> reported_;
 };
 
+// --quick: the cost of each map at one roughness and resolution, and of every map against pixels.
+constexpr const char* kQuickFilter = "Frame/[a-z]+/r0\\.50/640x360|Frame/all/r0\\.50/";
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app, BenchOptions& o) {
@@ -123,6 +126,10 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   sub->add_option("--filter", o.filter,
                   "Benchmarks to run (a regular expression, Google Benchmark's filter), e.g. "
                   "'Frame/(none|all)/r0.50/'; all by default (--list)");
+  sub->add_flag("--quick", o.quick,
+                "A short run (about 30 s on llvmpipe): every map case at roughness 0.5 and "
+                "640x360, and every map at each resolution (the filter " +
+                    std::string(kQuickFilter) + ")");
   sub->add_option("--repetitions", o.repetitions,
                   "Repetitions of each benchmark (the samples of the baseline comparison)")
       ->check(CLI::Range(1, 1000));
@@ -149,7 +156,13 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   addShaderOption(*sub, o.shaders);
 }
 
-int runBench(const BenchOptions& o) {
+int runBench(const BenchOptions& given) {
+  BenchOptions o = given;
+  if (o.quick) {
+    if (!o.filter.empty())
+      throw InputError("--quick is a filter of its own: give --filter or --quick");
+    o.filter = kQuickFilter;
+  }
   // Every input is checked before the GPU is touched.
   if (!o.filter.empty()) checkFilter(o.filter);
   std::map<std::string, bench::BenchmarkRuns> baseline;

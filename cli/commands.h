@@ -25,6 +25,7 @@ struct ValidateOptions {
   std::string sweep_file;
   std::optional<int64_t> count;
   std::string json_file;
+  std::string out_dir;  // --out DIR: validate.json and images, for pbrcheck report
   std::string brdf_file;
   bool mutants = false;
   std::string mutants_file;
@@ -74,6 +75,7 @@ int runRender(const RenderOptions& options);
 struct BenchOptions {
   GpuOptions gpu;
   std::string filter;
+  bool quick = false;  // --quick: the map cases at r0.50 640x360 and every map at each resolution
   int repetitions = 5;
   double min_time = 0.1;
   std::string out, baseline;
@@ -88,5 +90,13 @@ int runBench(const BenchOptions& options);
 struct DevicesOptions {};
 void addDevicesCommand(CLI::App& app, DevicesOptions& options);
 int runDevices(const DevicesOptions& options);
+
+struct ReportOptions {
+  std::vector<std::string> results;
+  std::string out;
+  bool quiet = false;
+};
+void addReportCommand(CLI::App& app, ReportOptions& options);
+int runReport(const ReportOptions& options);
 
 }  // namespace pbrcheck::cli

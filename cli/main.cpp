@@ -12,6 +12,7 @@
 
 int main(int argc, char** argv) {
   using namespace pbrcheck;
+  reports::setInvocation(argc, argv);
   CLI::App app{
       "pbrcheck: cross-checks a PBR shader on the GPU against a double-precision "
       "reference, and proves the check catches seeded shader bugs."};
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   cli::addRenderCommand(app, render);
   cli::BenchOptions bench;
   cli::addBenchCommand(app, bench);
+  cli::ReportOptions report;
+  cli::addReportCommand(app, report);
   cli::DevicesOptions devices;
   cli::addDevicesCommand(app, devices);
 
@@ -50,6 +53,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "render") return cli::runRender(render);
       if (sub->get_name() == "bench") return cli::runBench(bench);
       if (sub->get_name() == "devices") return cli::runDevices(devices);
+      if (sub->get_name() == "report") return cli::runReport(report);
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "pbrcheck: %s\n", e.what());

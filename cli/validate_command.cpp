@@ -14,6 +14,7 @@
 #include "io/files.h"
 #include "reports/frame_report.h"
 #include "reports/ibl_report.h"
+#include "reports/validate_output.h"
 
 namespace pbrcheck::cli {
 namespace {
@@ -67,6 +68,10 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
   sub->add_option("--count", o.count, "Configurations in the sweep (overrides the file)")
       ->check(CLI::Range(int64_t{1}, int64_t{100'000'000}));
   sub->add_option("--json", o.json_file, "Write the full result as JSON");
+  sub->add_option("--out", o.out_dir,
+                  "Write the result as a folder for pbrcheck report: validate.json (as --json) "
+                  "and the images of the checks (the split-sum table, the prefiltered levels, "
+                  "the checked frame and its reference and error)");
   sub->add_option("--brdf", o.brdf_file,
                   "Validate this GLSL file instead of brdf/brdf.glsl (README: \"Bring your own "
                   "shader\")");
@@ -120,6 +125,7 @@ int runValidate(const ValidateOptions& o) {
     for (const auto& m : mutants->mutants) check::applyMutant(brdf, m);  // each applies once
   }
   checkOutputPath(o.json_file, "--json");
+  checkOutputPath(o.out_dir, "--out");
   check::IblValidationOptions ibl_options;
   if (o.long_run) {
     if (!o.count) sweep.count = 10'000'000;
@@ -231,6 +237,7 @@ int runValidate(const ValidateOptions& o) {
   run.debug_messages = ctx->takeDebugMessages();
 
   if (!o.json_file.empty()) writeFileAtomic(o.json_file, reports::toJson(run).dump(2) + "\n");
+  if (!o.out_dir.empty()) reports::writeValidateOutput(o.out_dir, run, reports::toJson(run));
 
   const bool pass = run.pass();
   char line[256];

@@ -260,4 +260,18 @@ std::string pixelHash(const Image& image) {
       buffer, sizeText(image.width, image.height) + " x " + std::to_string(image.channels));
 }
 
+Image colorMapped(const Image& values, const std::string& map) {
+  OIIO::ImageBuf src(OIIO::ImageSpec(values.width, values.height, 1, OIIO::TypeDesc::FLOAT),
+                     const_cast<float*>(values.pixels.data()));
+  const OIIO::ImageBuf mapped = OIIO::ImageBufAlgo::color_map(src, 0, map);
+  Image out;
+  out.width = values.width;
+  out.height = values.height;
+  out.channels = 3;
+  out.pixels.resize(static_cast<size_t>(out.width) * out.height * 3);
+  mapped.get_pixels(OIIO::ROI(0, out.width, 0, out.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                    out.pixels.data());
+  return out;
+}
+
 }  // namespace pbrcheck

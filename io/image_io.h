@@ -70,6 +70,10 @@ void writeExr(const std::filesystem::path& path, const Image& image,
 // conversion, alpha stored as given (not divided out). Written like writeExr.
 void writePng(const std::filesystem::path& path, const Image& image);
 
+// A one-channel image of values in [0, 1] through one of OpenImageIO's colour maps ("inferno",
+// "magma", "viridis", ...: ImageBufAlgo::color_map), as RGB.
+Image colorMapped(const Image& values, const std::string& map);
+
 // SHA-1 of the float texel values and the image's shape (OpenImageIO's
 // ImageBufAlgo::computePixelHashSHA1), independent of the file's metadata and compression.
 std::string pixelHash(const Image& image);

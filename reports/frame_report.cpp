@@ -5,6 +5,7 @@
 
 #include "io/files.h"
 #include "reports/ibl_report.h"
+#include "reports/validate_report.h"
 #include "reports/version.h"
 
 namespace pbrcheck::reports {
@@ -24,6 +25,8 @@ std::vector<std::filesystem::path> writeFrame(const std::filesystem::path& dir,
   const nlohmann::json doc{
       {"tool", "pbrcheck render"},
       {"pbrcheck", std::string(kPbrcheckVersion) + " (" + kPbrcheckCommit + ")"},
+      {"command", commandLine()},
+      {"date", startTime()},
       {"gpu",
        {{"renderer", gpu.renderer},
         {"vendor", gpu.vendor},

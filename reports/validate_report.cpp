@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 #include "reports/frame_report.h"
 #include "reports/ibl_report.h"
@@ -39,7 +40,54 @@ json number(double x) {
   return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
 }
 
+// Bins of equal width over [0, 1]: bin k holds [k / n, (k + 1) / n).
+json toJson(const check::ErrorProfile& p) {
+  json ratio = json::array(), relative = json::array();
+  for (size_t b = 0; b < p.values.size(); ++b) {
+    ratio.push_back(number(p.max_ratio[b]));
+    relative.push_back(number(p.max_relative[b]));
+  }
+  return json{{"bins", p.values.size()},
+              {"values", p.values},
+              {"max_error_over_tolerance", ratio},
+              {"max_relative_error", relative}};
+}
+
 }  // namespace
+
+namespace {
+std::string& invocationCommand() {
+  static std::string s;
+  return s;
+}
+std::string& invocationTime() {
+  static std::string s;
+  return s;
+}
+}  // namespace
+
+void setInvocation(int argc, char** argv) {
+  std::string line;
+  for (int i = 0; i < argc; ++i) {
+    std::string a = i == 0 ? std::string("pbrcheck") : std::string(argv[i]);
+    // Quoted the way a POSIX shell reads it back where it holds anything but safe characters.
+    if (a.empty() || a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789-_./=:,+@%") != std::string::npos) {
+      std::string q = "'";
+      for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      a = q + "'";
+    }
+    line += (i ? " " : "") + a;
+  }
+  invocationCommand() = line;
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  invocationTime() = buf;
+}
+
+const std::string& commandLine() { return invocationCommand(); }
+const std::string& startTime() { return invocationTime(); }
 
 std::string pbrcheckVersion() {
   return std::string(kPbrcheckVersion) + " (" + kPbrcheckCommit + ")";
@@ -97,10 +145,14 @@ json toJson(const ValidateRun& run) {
                          {"max_error_over_tolerance", number(t.max_bound_ratio)},
                          {"worst", toJson(t.worst, t.components)},
                          {"worst_relative", toJson(t.worst_relative, t.components)},
+                         {"by_roughness", toJson(t.by_roughness)},
+                         {"by_NoV", toJson(t.by_NoV)},
                          {"pass", t.pass()}});
   }
   json doc{{"tool", "pbrcheck validate"},
            {"pbrcheck", pbrcheckVersion()},
+           {"command", commandLine()},
+           {"date", startTime()},
            {"gpu", toJson(run.gpu)},
            {"brdf", run.brdf},
            {"model", toJson(run.model)},

@@ -48,4 +48,10 @@ void printMutationTable(std::ostream& out, const std::vector<check::MutantOutcom
 
 std::string pbrcheckVersion();  // version and git commit of this build
 
+// The command line of this process (main sets it) and when it started (UTC, ISO 8601), for the
+// results' JSON: what a report needs to say how to reproduce a run.
+void setInvocation(int argc, char** argv);
+const std::string& commandLine();
+const std::string& startTime();
+
 }  // namespace pbrcheck::reports

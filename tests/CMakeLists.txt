@@ -69,5 +69,11 @@ add_custom_target(update_goldens
   COMMENT "Regenerating tests/goldens/*.png")
 pbrcheck_test(bench_cli_test bench_cli_test.cpp)
 add_dependencies(bench_cli_test pbrcheck)
+# Timings: measured with no other test sharing the cores.
+set_tests_properties(bench_cli_test PROPERTIES RUN_SERIAL TRUE)
 pbrcheck_test(progress_test progress_test.cpp)
 target_link_libraries(progress_test PRIVATE pbrcheck_progress)
+pbrcheck_test(report_test report_test.cpp)
+add_dependencies(report_test pbrcheck)
+pbrcheck_test(report_browser_test report_browser_test.cpp)
+add_dependencies(report_browser_test pbrcheck)

@@ -71,7 +71,8 @@ TEST_F(BenchCli, SlowedShaderIsARegressionAndTheUnchangedOneIsNot) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1)
       << "base.json and no temporary file";
 
-  // A machine's noise stays well inside a 50% minimum change; the slowed shader does not.
+  // A machine's noise stays well inside a 50% minimum change; the slowed shader (several times
+  // the frame's cost: on CI's machines 100 iterations added only +49%) does not.
   const auto same =
       runPbrcheck("bench" + kOne + " --min-change 0.5 --baseline " + path("base.json"));
   EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
@@ -79,7 +80,7 @@ TEST_F(BenchCli, SlowedShaderIsARegressionAndTheUnchangedOneIsNot) {
 
   const auto slow =
       runPbrcheck("bench" + kOne + " --min-change 0.5 --baseline " + path("base.json") +
-                  " --shader ibl/pixel_color.glsl=" + slowedShader(100));
+                  " --shader ibl/pixel_color.glsl=" + slowedShader(500));
   EXPECT_EQ(slow.exit_code, 1) << slow.out << slow.err;
   EXPECT_NE(slow.out.find("REGRESSION"), std::string::npos) << slow.out;
   std::cout << slow.out.substr(slow.out.find("Against the baseline")) << "\n";

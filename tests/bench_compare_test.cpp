@@ -257,6 +257,26 @@ TEST(CompareRuns, ChangeIsOfTheMedians) {
   EXPECT_DOUBLE_EQ(even.relative_change, 0.4);
 }
 
+// Three repetitions against three cannot be significant at 0.05 (the extreme ordering has
+// p = 2 / C(6, 3) = 0.1), however far apart: they are marked too few, never a regression; four
+// against four can (2 / 70 = 0.029).
+TEST(CompareRuns, TooFewRepetitionsCannotRegress) {
+  EXPECT_DOUBLE_EQ(smallestPValue(3, 3), 0.1);
+  EXPECT_DOUBLE_EQ(smallestPValue(4, 4), 2.0 / 70.0);
+  EXPECT_DOUBLE_EQ(smallestPValue(5, 5), 2.0 / 252.0);
+  EXPECT_DOUBLE_EQ(smallestPValue(1, 1), 1.0);
+  const BenchmarkDelta three = compareOne({1, 2, 3}, {100, 200, 300});
+  EXPECT_DOUBLE_EQ(three.p_value, smallestPValue(3, 3));
+  EXPECT_TRUE(three.too_few);
+  EXPECT_FALSE(three.regression);
+  const BenchmarkDelta four = compareOne({1, 2, 3, 4}, {100, 200, 300, 400});
+  EXPECT_FALSE(four.too_few);
+  EXPECT_TRUE(four.regression);
+  std::ostringstream table;
+  printDeltas(table, {three}, false);
+  EXPECT_NE(table.str().find("too few repetitions"), std::string::npos) << table.str();
+}
+
 // A benchmark on one side only is listed as missing, with the median of the side that has it, and
 // is never a regression or an improvement, however different the others are.
 TEST(CompareRuns, BenchmarksOnOneSideOnlyAreMissing) {
@@ -491,7 +511,8 @@ TEST(PrintDeltas, TableWithoutColour) {
   expectFields(faster,
                {"BM_Faster", "2.00", "ms", "1.00", "ms", "-49.95%", "0.0079", "improvement"});
   expectFields(removed, {"BM_Removed", "3.00", "s", "-", "missing"});
-  expectFields(same, {"BM_Same", "0.386", "ns", "0.386", "ns", "+0.00%", "1.0000"});
+  expectFields(same, {"BM_Same", "0.386", "ns", "0.386", "ns", "+0.00%", "1.0000", "too", "few",
+                      "repetitions"});
   expectFields(slower,
                {"BM_Slower", "1.50", "us", "2.00", "us", "+33.29%", "0.0079", "REGRESSION"});
   // Columns line up: every "%" of the change column ends at the same place.

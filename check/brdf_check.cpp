@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "check/sweep.h"
+#include "gpu/gl_faults.h"
 #include "gpu/shader_library.h"
+#include "gpu/watchdog.h"
 #include "io/error.h"
 #include "io/files.h"
 #include "reference/cook_torrance.h"
@@ -218,7 +220,7 @@ std::vector<std::string> missingEntryPoints(const std::string& source) {
   return missing;
 }
 
-BrdfKernel::BrdfKernel(const BrdfUnderTest& brdf) {
+BrdfKernel::BrdfKernel(const BrdfUnderTest& brdf) : name_(brdf.display_name) {
   gpu::IncludeOptions options;
   options.overrides[kBrdfInclude] = {brdf.display_name, brdf.text, brdf.directory};
   program_ =
@@ -226,6 +228,7 @@ BrdfKernel::BrdfKernel(const BrdfUnderTest& brdf) {
 }
 
 const std::vector<BrdfGpuResult>& BrdfKernel::run(const std::vector<BrdfSample>& samples) {
+  const gpu::WatchdogScope watchdog(name_ + " (the BRDF kernel)");
   const size_t n = samples.size();
   if (n > capacity_) {
     in_ = gpu::StorageBuffer(n * sizeof(BrdfSample));
@@ -246,6 +249,7 @@ const std::vector<BrdfGpuResult>& BrdfKernel::run(const std::vector<BrdfSample>&
   results_.resize(n);
   out_.readInto(results_.data(), n * sizeof(BrdfGpuResult));
   glUseProgram(0);
+  gpu::checkGlFaults("glDispatchCompute of the BRDF kernel (" + name_ + ")");
   return results_;
 }
 

@@ -45,6 +45,7 @@ class BrdfKernel {
   const gpu::Program& program() const { return program_; }
 
  private:
+  std::string name_;  // the BRDF under test, as the watchdog names it
   gpu::Program program_;
   gpu::StorageBuffer in_, out_;
   size_t capacity_ = 0;

@@ -5,7 +5,9 @@
 #include <cstdio>
 
 #include "gpu/buffer.h"
+#include "gpu/gl_faults.h"
 #include "gpu/shader_library.h"
+#include "gpu/watchdog.h"
 #include "reference/bake.h"
 #include "reference/irradiance.h"
 #include "reference/prefilter.h"
@@ -378,6 +380,7 @@ IblLookupKernel::IblLookupKernel(const gpu::IncludeOptions& overrides)
 std::vector<IblGpuResult> IblLookupKernel::run(const std::vector<BrdfSample>& samples,
                                                const ibl::BakeResult& bake, const ibl::Baker& baker,
                                                bool energy) {
+  const gpu::WatchdogScope watchdog("ibl/ibl.glsl (the IBL lookup kernel)");
   const auto in = gpu::StorageBuffer::from(std::span<const BrdfSample>(samples));
   gpu::StorageBuffer out(samples.size() * sizeof(IblGpuResult));
   in.bindBase(0);
@@ -407,7 +410,9 @@ std::vector<IblGpuResult> IblLookupKernel::run(const std::vector<BrdfSample>& sa
   glDispatchCompute(x, (groups + x - 1) / x, 1);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glUseProgram(0);
-  return out.read<IblGpuResult>(samples.size());
+  auto results = out.read<IblGpuResult>(samples.size());
+  gpu::checkGlFaults("glDispatchCompute of the IBL lookup kernel (ibl/ibl.glsl)");
+  return results;
 }
 
 IblComparison compareLookups(const std::vector<BrdfSample>& samples,

@@ -38,8 +38,9 @@ void checkFilter(const std::string& filter) {
   regfree(&re);
 }
 
-// The run's JSON goes to a temporary file beside its destination, renamed into place once
-// complete (no half-written file), or to a temporary folder when it is not kept.
+// Google Benchmark writes the run's JSON as it goes, to a temporary file of the system's temporary
+// folder; once complete it is copied to its destination atomically (io/files.h), so that a run
+// killed at any moment leaves the previous file (a baseline) as it was and nothing beside it.
 struct RunFile {
   fs::path temp, destination;
   explicit RunFile(const std::string& out) {
@@ -49,18 +50,15 @@ struct RunFile {
       if (!fs::is_directory(destination.parent_path(), ec))
         throw InputError(out + ": cannot write --out: folder " +
                          destination.parent_path().string() + " does not exist");
-      temp = destination;
-      temp += ".tmp-" + std::to_string(::getpid());
-    } else {
-      temp = fs::temp_directory_path() / ("pbrcheck_bench_" + std::to_string(::getpid()) + ".json");
     }
+    temp = fs::temp_directory_path() / ("pbrcheck_bench_" + std::to_string(::getpid()) + ".json");
   }
   ~RunFile() {
     std::error_code ec;
     fs::remove(temp, ec);
   }
   void keep() const {
-    if (!destination.empty()) fs::rename(temp, destination);
+    if (!destination.empty()) writeFileAtomic(destination, readTextFile(temp));
   }
 };
 
@@ -114,6 +112,7 @@ class ProgressReporter : public benchmark::BenchmarkReporter {
 
 // --quick: the cost of each map at one roughness and resolution, and of every map against pixels.
 constexpr const char* kQuickFilter = "Frame/[a-z]+/r0\\.50/640x360|Frame/all/r0\\.50/";
+
 
 }  // namespace
 

@@ -13,7 +13,8 @@
 namespace pbrcheck::cli {
 
 struct GpuOptions {
-  std::optional<int> device;  // --gpu-device N
+  std::optional<int> device;             // --gpu-device N
+  std::optional<double> shader_timeout;  // --shader-timeout SECONDS (gpu/watchdog.h)
 };
 void addGpuOptions(CLI::App& sub, GpuOptions& gpu);
 // --shader NAME=FILE: a stand-in for a project shader file (InputError for a bad one).

@@ -2,6 +2,7 @@
 
 #include "cli/commands.h"
 #include "gpu/shader_library.h"
+#include "gpu/watchdog.h"
 #include "io/error.h"
 #include "io/files.h"
 
@@ -11,6 +12,15 @@ void addGpuOptions(CLI::App& sub, GpuOptions& gpu) {
   sub.add_option("--gpu-device", gpu.device,
                  "Run on EGL device N (see `pbrcheck devices`) instead of Mesa's surfaceless "
                  "platform")
+      ->check(CLI::NonNegativeNumber);
+  sub.add_option_function<double>(
+         "--shader-timeout",
+         [&gpu](double seconds) {
+           gpu.shader_timeout = seconds;
+           gpu::setShaderTimeout(seconds);
+         },
+         "Stop with exit code 2 when a wait for GPU work (a shader) lasts longer than this many "
+         "seconds (default $PBRCHECK_SHADER_TIMEOUT, else 120; 0: no limit)")
       ->check(CLI::NonNegativeNumber);
 }
 

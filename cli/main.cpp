@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "gpu/gl_faults.h"
 #include "io/error.h"
 
 int main(int argc, char** argv) {
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "pbrcheck: %s\n", e.what());
     return kExitInputError;
+  } catch (const gpu::GlFault& e) {
+    // The GPU misbehaved in the check that was running: that check fails.
+    std::fprintf(stderr, "pbrcheck: %s\n", e.what());
+    return kExitCheckFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pbrcheck: internal error: %s\n", e.what());
     return kExitInputError;

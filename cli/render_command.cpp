@@ -70,9 +70,15 @@ int runRender(const RenderOptions& o) {
   const bool check = o.check || !probes.empty();
   const std::filesystem::path out = o.output;
   std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (!std::filesystem::is_directory(out))
-    throw InputError(o.output + ": cannot create the output folder");
+  // The folder is made only once there is a frame to write into it: a failed render leaves
+  // nothing behind. Its parent must exist now.
+  const auto parent = std::filesystem::absolute(out).parent_path();
+  if (std::filesystem::exists(out, ec) ? !std::filesystem::is_directory(out, ec)
+                                       : !std::filesystem::is_directory(parent, ec))
+    throw InputError(o.output + ": cannot write the frame there: " +
+                     (std::filesystem::exists(out, ec) ? "not a folder"
+                                                       : "folder " + parent.string() +
+                                                             " does not exist"));
 
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
   if (!o.quiet)
@@ -82,6 +88,10 @@ int runRender(const RenderOptions& o) {
   renderer.renderTimed();  // the first frame compiles the shaders' variants; its time is not the
                            // frame's
   const render::Frame frame = renderer.render();
+  std::filesystem::create_directories(out, ec);
+  if (!std::filesystem::is_directory(out, ec))
+    throw InputError(o.output + ": cannot create the output folder" +
+                     (ec ? ": " + ec.message() : std::string()));
   std::vector<std::filesystem::path> files = reports::writeFrame(out, frame, renderer, ctx->info());
   int exit_code = kExitPass;
   if (check) {

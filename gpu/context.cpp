@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "gpu/gl_faults.h"
 #include "io/error.h"
 
 namespace pbrcheck::gpu {
@@ -155,9 +156,11 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum sev
                  std::string(message, length >= 0 ? static_cast<size_t>(length) : 0)};
   // Compiler messages reach the user through the compile log, mapped to file:line.
   if ((severity == GL_DEBUG_SEVERITY_HIGH || type == GL_DEBUG_TYPE_ERROR) &&
-      source != GL_DEBUG_SOURCE_SHADER_COMPILER)
+      source != GL_DEBUG_SOURCE_SHADER_COMPILER) {
     std::fprintf(stderr, "pbrcheck: GL debug [%s %s %s] %s\n", m.severity.c_str(), m.source.c_str(),
                  m.type.c_str(), m.text.c_str());
+    noteGlFaultMessage("KHR_debug [" + m.severity + " " + m.source + " " + m.type + "] " + m.text);
+  }
   if (impl->messages.size() < 1000) impl->messages.push_back(std::move(m));
 }
 

@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "gpu/gl_faults.h"
 #include "gpu/shader_library.h"
+#include "gpu/watchdog.h"
 #include "ibl/sample_sequence.h"
 #include "io/error.h"
 #include "reference/cubemap.h"
@@ -45,6 +47,7 @@ class StageClock {
       : out_(out), progress_(progress) {}
   void mark(const std::string& stage) {
     glFinish();
+    gpu::checkGlFaults("the IBL bake's " + stage + " stage");
     const auto now = std::chrono::steady_clock::now();
     assert(out_.size() < kBakeStages.size() && stage == kBakeStages[out_.size()]);
     out_.push_back({stage, std::chrono::duration<double, std::milli>(now - last_).count()});
@@ -135,6 +138,10 @@ void Baker::bindEnvironment() const {
 }
 
 Baker::Baker(const BakeParams& params, const gpu::IncludeOptions& overrides) : params_(params) {
+  for (const auto& [name, file] : overrides.overrides)
+    watchdog_name_ +=
+        (watchdog_name_.empty() ? "" : ", ") + file.display_name + " (for " + name + ")";
+  if (watchdog_name_.empty()) watchdog_name_ = "the IBL bake kernels (ibl/bake/)";
   if (const std::string problem = params.validate(); !problem.empty())
     throw InputError("bake parameters: " + problem);
   for (const char* name : {"equirect_to_cube", "downsample", "cube_borders", "prefilter_table",
@@ -149,6 +156,7 @@ Baker::Baker(const BakeParams& params, const gpu::IncludeOptions& overrides) : p
 }
 
 BakeResult Baker::bake(const Image& equirect, const BakeProgress& progress) {
+  const gpu::WatchdogScope watchdog(watchdog_name_);
   if (equirect.channels < 3) throw InputError("bake: the environment image needs RGB channels");
   BakeResult r;
   r.params = params_;
@@ -302,7 +310,8 @@ BakeResult Baker::bake(const Image& equirect, const BakeProgress& progress) {
   r.env = std::move(host);
   r.env.resize(static_cast<size_t>(L.total));
   glGetNamedBufferSubData(env_.id(), L.source.offset * sizeof(glm::vec4),
-                          (L.total - L.source.offset) * sizeof(glm::vec4), r.env.data() + L.source.offset);
+                          (L.total - L.source.offset) * sizeof(glm::vec4),
+                          r.env.data() + L.source.offset);
   clock.mark("readback");
   glUseProgram(0);
   r.total_ms =

@@ -36,7 +36,7 @@ struct BakeParams {
   int irradiance_size = 32;         // irradiance cube face size
   int irradiance_source_size = 64;  // the source level convolved for irradiance
   int irradianceSourceLevel() const;
-  int dfg_size = 128;               // DFG table: dfg_size x dfg_size
+  int dfg_size = 128;  // DFG table: dfg_size x dfg_size
   int dfg_samples = 1024;
   ref::DfgGeometry dfg_geometry = ref::DfgGeometry::kSmithSchlickIbl;
   ref::DfgForm dfg_form = ref::DfgForm::kSingle;
@@ -52,8 +52,8 @@ struct BakeParams {
 struct BakeLayout {
   ref::EquirectLayout equirect;
   std::vector<int64_t> solid_angles;  // per source level: n * n texel solid angles (x)
-  int64_t irradiance_texels = 0;  // the irradiance source level's 6 n^2 texel directions (xyz)
-                                  // and solid angles (w), face by face, row by row
+  int64_t irradiance_texels = 0;      // the irradiance source level's 6 n^2 texel directions (xyz)
+                                      // and solid angles (w), face by face, row by row
   ref::PyramidLayout source, prefiltered, irradiance;
   ref::Table2DLayout dfg;
   int64_t table_scratch = 0;  // the prefilter tables as the table kernel writes them
@@ -103,6 +103,7 @@ class Baker {
   std::map<std::string, gpu::Program> programs_;
   gpu::StorageBuffer env_, sequence_, tables_;
   gpu::TextureBufferView env_view_;
+  std::string watchdog_name_;  // the bake kernels, or the stand-ins for them
   int64_t env_texels_ = 0;
 };
 

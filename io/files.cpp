@@ -25,6 +25,27 @@ std::string readTextFile(const std::filesystem::path& path) {
   return ss.str();
 }
 
+namespace {
+
+bool writeAll(int fd, std::string_view content) {
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+// The content goes to a file with no name (O_TMPFILE) in the destination's folder, is synced,
+// then linked under a temporary name and renamed over the destination: a process killed while
+// writing leaves nothing behind, one killed after leaves the complete file. Where the file system
+// has no O_TMPFILE, a named temporary file beside the destination stands in.
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path tmp =
@@ -34,21 +55,25 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
     ::unlink(tmp.c_str());
     throw InputError(path.string() + ": cannot write: " + what + ": " + reason);
   };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+  const bool unnamed = fd >= 0;
+  if (!unnamed) fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) fail("create");
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      fail("write");
-    }
-    done += static_cast<size_t>(n);
+  if (!writeAll(fd, content)) {
+    ::close(fd);
+    fail("write");
   }
   if (::fsync(fd) != 0) {
     ::close(fd);
     fail("fsync");
+  }
+  if (unnamed) {
+    const std::string self = "/proc/self/fd/" + std::to_string(fd);
+    if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, tmp.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+      ::close(fd);
+      fail("link");
+    }
   }
   if (::close(fd) != 0) fail("close");
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");

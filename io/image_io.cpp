@@ -235,6 +235,9 @@ void writeExr(const fs::path& path, const Image& image, const ExrWriteOptions& o
   for (const auto& [key, value] : options.attributes) spec.attribute(key, value);
   // After the caller's attributes, which could otherwise change them.
   spec.attribute("compression", "zip");
+  // No time of writing (OpenImageIO adds the current DateTime unless it is set, and leaves an
+  // empty one out): the same image gives the same bytes on every run.
+  spec.attribute("DateTime", "");
   if (!options.envmap.empty())
     spec.attribute("textureformat", textureFormat(image, options.envmap));
   writeEncoded(path, "openexr", spec, OIIO::TypeDesc::FLOAT, image.pixels.data());

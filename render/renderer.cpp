@@ -11,8 +11,10 @@
 #include <map>
 
 #include "gpu/buffer.h"
+#include "gpu/gl_faults.h"
 #include "gpu/program.h"
 #include "gpu/shader_library.h"
+#include "gpu/watchdog.h"
 #include "ibl/environments.h"
 #include "io/error.h"
 #include "scene/mesh.h"
@@ -65,7 +67,15 @@ struct GpuTexture {
   GLuint id = 0;
   // Wrapping: repeat in u and v (glTF's default sampler, tiling texture sets), except that the
   // procedural maps of the UV sphere clamp v at the poles.
-  GpuTexture(const Image& img, bool exact, bool clamp_v) {
+  // `name` (the map's file, or the procedural map) names the texture in errors.
+  GpuTexture(const Image& img, bool exact, bool clamp_v, const std::string& name) {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    const std::string size = std::to_string(img.width) + " x " + std::to_string(img.height);
+    if (img.width > max_size || img.height > max_size)
+      throw InputError(name + ": a map of " + size +
+                       " is larger than this GPU's largest texture (" + std::to_string(max_size) +
+                       " x " + std::to_string(max_size) + ")");
     // Maps in half float with mipmaps; the height map in 32-bit float, one level (the vertex
     // shader reads level 0).
     const GLenum internal = exact ? GL_R32F : (img.channels == 1 ? GL_R16F : GL_RGBA16F);
@@ -74,6 +84,13 @@ struct GpuTexture {
         exact ? 1 : 1 + static_cast<int>(std::floor(std::log2(std::max(img.width, img.height))));
     glCreateTextures(GL_TEXTURE_2D, 1, &id);
     glTextureStorage2D(id, levels, internal, img.width, img.height);
+    if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+      glDeleteTextures(1, &id);
+      if (e == GL_OUT_OF_MEMORY)
+        throw InputError(name + ": out of GPU memory for a texture of " + size);
+      throw gpu::GlFault("GL fault in glTextureStorage2D (" + name + ", " + size +
+                         "): " + gpu::glErrorName(e));
+    }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage2D(id, 0, 0, 0, img.width, img.height, format, GL_FLOAT, img.pixels.data());
     if (!exact) glGenerateTextureMipmap(id);
@@ -202,7 +219,12 @@ struct Renderer::Impl {
   GLuint empty_vao = 0;
   Target target;
 
-  explicit Impl(const RendererOptions& o) : baker(o.bake, o.overrides) {}
+  explicit Impl(const RendererOptions& o) : baker(o.bake, o.overrides) {
+    for (const auto& [name, file] : o.overrides.overrides)
+      shaders += (shaders.empty() ? "" : ", ") + file.display_name + " (for " + name + ")";
+    if (shaders.empty()) shaders = "render/shaders/frame.frag";
+  }
+  std::string shaders;  // what the watchdog names: the stand-ins, else the frame shader
   ~Impl() {
     if (empty_vao) glDeleteVertexArrays(1, &empty_vao);
   }
@@ -211,7 +233,7 @@ struct Renderer::Impl {
                             bool clamp_v) {
     auto it = textures.find(key);
     if (it == textures.end())
-      it = textures.emplace(key, std::make_unique<GpuTexture>(make(), exact, clamp_v)).first;
+      it = textures.emplace(key, std::make_unique<GpuTexture>(make(), exact, clamp_v, key)).first;
     return it->second.get();
   }
 };
@@ -556,12 +578,14 @@ static void drawFrame(Renderer::Impl& I, const scene::Scene& s, const glm::mat4&
 
 double Renderer::renderTimed() {
   Impl& I = *impl_;
+  const gpu::WatchdogScope watchdog(I.shaders);
   if (I.target.width != scene_.width || I.target.height != scene_.height)
     I.target.create(scene_.width, scene_.height);
   glFinish();
   const auto t0 = std::chrono::steady_clock::now();
   drawFrame(I, scene_, viewProjection(), false, {});
   glFinish();
+  gpu::checkGlFaults("the frame's draws (" + I.shaders + ")");
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -578,6 +602,7 @@ Frame Renderer::render() {
 
 Frame Renderer::renderRecorded(int64_t strip_pixels) {
   Impl& I = *impl_;
+  const gpu::WatchdogScope watchdog(I.shaders);
   const int w = scene_.width, h = scene_.height;
   if (I.target.width != w || I.target.height != h) I.target.create(w, h);
   const int rows = static_cast<int>(std::clamp<int64_t>(strip_pixels / w, 1, h));
@@ -622,6 +647,7 @@ Frame Renderer::renderRecorded(int64_t strip_pixels) {
   for (int y = 0; y < h; ++y)
     std::copy_n(depth.begin() + static_cast<ptrdiff_t>(h - 1 - y) * w, w,
                 f.depth.begin() + static_cast<ptrdiff_t>(y) * w);
+  gpu::checkGlFaults("the recorded frame's draws and readback (" + I.shaders + ")");
   return f;
 }
 

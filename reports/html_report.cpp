@@ -373,22 +373,35 @@ void Report::summary() {
         if (!both.count(c.key())) order.push_back(c.key());
         (k == 0 ? both[c.key()].first : both[c.key()].second) = &c;
       }
-    std::vector<const Check*> ca, cb, sa, sb;
+    // Changed: in both runs with different verdicts; checks of one run only (a stage the other
+    // did not run) are listed apart.
+    std::vector<const Check*> ca, cb, sa, sb, oa, ob;
     for (const auto& key : order) {
       const auto [a, b] = both[key];
-      const bool changed = !a || !b || a->pass != b->pass;
+      if (!a || !b) {
+        oa.push_back(a);
+        ob.push_back(b);
+        continue;
+      }
+      const bool changed = a->pass != b->pass;
       (changed ? ca : sa).push_back(a);
       (changed ? cb : sb).push_back(b);
     }
     changed_ = static_cast<int>(ca.size());
     body_ << "<h3>Verdicts that changed from A to B</h3>\n";
     if (ca.empty())
-      para("None: every check has the same verdict in both runs.");
+      para("None: every check run in both has the same verdict in both.");
     else
       checkTable(ca, cb);
-    body_ << "<details><summary>Every check, side by side</summary>\n";
+    body_ << "<details><summary>Every check run in both, side by side (" << sa.size()
+          << " with the same verdict)</summary>\n";
     checkTable(sa, sb);
     body_ << "</details>\n";
+    if (!oa.empty()) {
+      body_ << "<details><summary>Checks of one run only (" << oa.size() << ")</summary>\n";
+      checkTable(oa, ob);
+      body_ << "</details>\n";
+    }
   } else {
     std::vector<const Check*> a, none;
     for (const auto& c : last) a.push_back(&c);

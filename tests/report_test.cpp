@@ -117,7 +117,7 @@ TEST_F(Report, TwoResultSetsListTheChangedVerdictsFirst) {
   EXPECT_NE(r.out.find("verdicts changed from A to B"), std::string::npos) << r.out;
   const std::string html = slurp(out / "index.html");
   const auto changed = html.find("Verdicts that changed from A to B");
-  const auto every = html.find("Every check, side by side");
+  const auto every = html.find("Every check run in both, side by side");
   ASSERT_NE(changed, std::string::npos);
   ASSERT_NE(every, std::string::npos);
   EXPECT_LT(changed, every);
@@ -126,6 +126,9 @@ TEST_F(Report, TwoResultSetsListTheChangedVerdictsFirst) {
   EXPECT_NE(changed_table.find("<td>F</td><td class=\"pass\">pass</td>"), std::string::npos)
       << changed_table.substr(0, 2000);
   EXPECT_NE(changed_table.find("FAIL"), std::string::npos);
+  // B ran no IBL and no frame: those checks are of one run only, not changed verdicts.
+  EXPECT_EQ(changed_table.find("IBL"), std::string::npos);
+  EXPECT_NE(html.find("Checks of one run only"), std::string::npos);
   // The timings side by side with their deltas, coloured the way compare.py colours them.
   EXPECT_NE(html.find("B against A"), std::string::npos);
   EXPECT_NE(html.find("Frame/all/r0.50/640x360"), std::string::npos);

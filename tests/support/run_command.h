@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,8 +27,9 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 // `env` is prepended to the command line ("VAR=value "); arguments are passed to /bin/sh as is.
 inline CommandResult runPbrcheck(const std::string& args, const std::string& env = "") {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("pbrcheck_cmd_" + std::to_string(::getpid()));
+  static std::atomic<int> calls{0};  // commands may run at once from several threads
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("pbrcheck_cmd_" + std::to_string(::getpid()) + "_" + std::to_string(calls++));
   std::filesystem::create_directories(dir);
   const std::string cmd = env + " " + PBRCHECK_BINARY + " " + args + " >" + (dir / "out").string() +
                           " 2>" + (dir / "err").string();

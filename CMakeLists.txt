@@ -114,6 +114,25 @@ target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_htmlreport pbrcheck_framebench pbrcheck_progress
                       CLI11::CLI11)
 
+# viewer/: the interactive viewer, `pbrcheck view` (GLFW and Dear ImGui from Debian: libglfw3-dev,
+# libimgui-dev, whose static library holds its GLFW and OpenGL 3 backends). Without them the
+# subcommand is still there and says why it was not built.
+pkg_check_modules(GLFW3 IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+target_sources(pbrcheck PRIVATE cli/view_command.cpp)
+if(GLFW3_FOUND AND IMGUI_FOUND)
+  set(PBRCHECK_HAVE_VIEWER ON)
+  pbrcheck_library(pbrcheck_viewer viewer/viewer.cpp)
+  target_link_libraries(pbrcheck_viewer PUBLIC pbrcheck_check PRIVATE PkgConfig::GLFW3 PkgConfig::IMGUI)
+  target_compile_definitions(pbrcheck PRIVATE PBRCHECK_HAVE_VIEWER=1)
+  target_link_libraries(pbrcheck PRIVATE pbrcheck_viewer)
+else()
+  set(PBRCHECK_HAVE_VIEWER OFF)
+  target_compile_definitions(pbrcheck PRIVATE
+    PBRCHECK_VIEWER_MISSING="GLFW 3 or Dear ImGui was not found when pbrcheck was configured: apt-get install libglfw3-dev libimgui-dev, then run setup.sh again")
+  message(STATUS "pbrcheck view: not built (GLFW 3 or Dear ImGui missing)")
+endif()
+
 # --- Tests and benchmarks ------------------------------------------------------------------
 enable_testing()
 add_subdirectory(tests)

@@ -18,6 +18,9 @@ packages=(
   libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri
   # reports: plots by matplotlib; the browser test opens the report in headless Chromium
   python3 python3-matplotlib chromium fonts-dejavu-core
+  # the interactive viewer (pbrcheck view): GLFW, Dear ImGui with its backends, GLX through Mesa;
+  # its tests run it under Xvfb
+  libglfw3-dev libimgui-dev libglx-mesa0 xvfb xauth
 )
 
 missing=()

@@ -100,4 +100,16 @@ struct ReportOptions {
 void addReportCommand(CLI::App& app, ReportOptions& options);
 int runReport(const ReportOptions& options);
 
+struct ViewOptions {
+  std::string scene_file;  // empty: the built-in default scene
+  std::vector<std::string> sets;
+  std::optional<int> width, height;
+  int frames = 0;
+  std::string screenshot, commands, save;
+  int bake_size = 256;
+  bool quiet = false;
+};
+void addViewCommand(CLI::App& app, ViewOptions& options);
+int runView(const ViewOptions& options);  // viewer/viewer.h; exit 2 where it was not built
+
 }  // namespace pbrcheck::cli

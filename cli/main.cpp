@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   cli::addReportCommand(app, report);
   cli::DevicesOptions devices;
   cli::addDevicesCommand(app, devices);
+  cli::ViewOptions view;
+  cli::addViewCommand(app, view);
 
   try {
     app.parse(argc, argv);
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "bench") return cli::runBench(bench);
       if (sub->get_name() == "devices") return cli::runDevices(devices);
       if (sub->get_name() == "report") return cli::runReport(report);
+      if (sub->get_name() == "view") return cli::runView(view);
     }
   } catch (const InputError& e) {
     std::fprintf(stderr, "pbrcheck: %s\n", e.what());

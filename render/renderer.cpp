@@ -391,6 +391,17 @@ void Renderer::setMaterialOverride(std::optional<float> roughness, std::optional
 }
 const ibl::BakeResult& Renderer::environment() const { return impl_->environment; }
 
+void Renderer::setView(const scene::Scene& s) {
+  scene_.camera = s.camera;
+  const bool show_mesh = scene_.light.show_mesh;
+  scene_.light = s.light;
+  scene_.light.show_mesh = show_mesh;
+  scene_.post = s.post;
+  scene_.environment.intensity = s.environment.intensity;
+}
+
+unsigned Renderer::displayTexture() const { return impl_->target.display; }
+
 size_t Renderer::triangles() const {
   size_t n = 0;
   for (const auto& d : impl_->infos) n += d.triangles;

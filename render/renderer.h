@@ -83,6 +83,13 @@ class Renderer {
   // factor; the maps drawn, as bits of scene::MapKind over what each draw has; the camera.
   void setFrameSize(int width, int height);
   void setMaterialOverride(std::optional<float> roughness, std::optional<int> maps);
+  // The viewer's cheap changes: the camera, the light (all but whether its mesh is drawn), the
+  // post-processing and the environment's intensity, taken from `s`; any other change of the
+  // scene needs a new Renderer.
+  void setView(const scene::Scene& s);
+  // The display image of the last frame (RGBA32F, GL orientation: row 0 at the bottom), for a
+  // window to show; 0 before the first frame.
+  unsigned displayTexture() const;
 
   const scene::Scene& scene() const { return scene_; }
   const std::vector<DrawInfo>& draws() const;

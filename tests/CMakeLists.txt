@@ -77,3 +77,10 @@ pbrcheck_test(report_test report_test.cpp)
 add_dependencies(report_test pbrcheck)
 pbrcheck_test(report_browser_test report_browser_test.cpp)
 add_dependencies(report_browser_test pbrcheck)
+
+# The interactive viewer under Xvfb, which the test starts itself (only where the viewer is built).
+if(PBRCHECK_HAVE_VIEWER)
+  pbrcheck_test(viewer_test viewer_test.cpp)
+  add_dependencies(viewer_test pbrcheck)
+  set_tests_properties(viewer_test PROPERTIES TIMEOUT 600)
+endif()

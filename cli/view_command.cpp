@@ -26,10 +26,11 @@ void addViewCommand(CLI::App& app, ViewOptions& o) {
                   "window is closed, or the commands file is done")
       ->check(CLI::Range(1, 100000000));
   sub->add_option("--screenshot", o.screenshot, "At exit, the window with its panels as PNG");
-  sub->add_option("--commands", o.commands,
-                  "A file of scripted changes, one a line: set PATH=VALUE, frame N, click KEY, "
-                  "screenshot FILE, frame-png FILE, save FILE, mutant ID|none, validate, "
-                  "overlay on|off");
+  sub->add_option(
+      "--commands", o.commands,
+      "A file of scripted changes, one a line: set PATH=VALUE, frame N, click KEY, drag DX DY, "
+      "screenshot FILE, frame-png FILE, save FILE, mutant ID|none, validate, "
+      "overlay on|off");
   sub->add_option("--save", o.save, "At exit, the scene as a scene file (for `pbrcheck render`)");
   sub->add_option("--bake-size", o.bake_size,
                   "Face size of the environment's bake (power of two, default 256)");

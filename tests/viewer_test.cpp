@@ -175,6 +175,28 @@ TEST_F(ViewerTest, ScriptedChangesChangeTheSphereOnly) {
     }
 }
 
+// A drag in the frame (through Dear ImGui's input) orbits the camera around its target: the
+// distance stays, the target stays, the camera moves sideways.
+TEST_F(ViewerTest, DragOrbitsTheCamera) {
+  write("commands.txt", "save before.json\ndrag 80 0\nsave after.json\n");
+  const auto r = view("--commands commands.txt" + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto camera = [&](const std::string& file) {
+    return nlohmann::json::parse(test::slurp(dir_ / file))["camera"];
+  };
+  const auto before = camera("before.json"), after = camera("after.json");
+  const auto p0 = before["position"].get<std::vector<double>>();
+  const auto p1 = after["position"].get<std::vector<double>>();
+  const auto t = before["target"].get<std::vector<double>>();
+  EXPECT_EQ(after["target"], before["target"]);
+  const auto distance = [&](const std::vector<double>& p) {
+    return std::hypot(p[0] - t[0], p[1] - t[1], p[2] - t[2]);
+  };
+  EXPECT_NEAR(distance(p1), distance(p0), 1e-4);
+  EXPECT_NEAR(p1[1], p0[1], 1e-4);  // a horizontal drag turns about the vertical
+  EXPECT_GT(std::hypot(p1[0] - p0[0], p1[2] - p0[2]), 0.1) << "the camera moved";
+}
+
 // The scene the viewer saves is the frame it shows: `pbrcheck render` of it at the same size
 // gives the viewer's own display frame (both llvmpipe: exact, at most 1/255 allowed).
 TEST_F(ViewerTest, SavedSceneRendersTheViewersFrame) {

@@ -77,8 +77,9 @@ struct Command {
 std::vector<Command> readCommands(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot read the commands file");
-  static const std::vector<std::string> verbs = {
-      "set", "frame", "click", "screenshot", "frame-png", "save", "mutant", "validate", "overlay"};
+  static const std::vector<std::string> verbs = {"set",        "frame",     "click", "drag",
+                                                 "screenshot", "frame-png", "save",  "mutant",
+                                                 "validate",   "overlay"};
   std::vector<Command> commands;
   std::string text;
   for (int line = 1; std::getline(in, text); ++line) {
@@ -92,8 +93,8 @@ std::vector<Command> readCommands(const fs::path& file) {
     if (space != std::string::npos) c.argument = text.substr(text.find_first_not_of(" \t", space));
     const std::string where = file.string() + ":" + std::to_string(line) + ": ";
     if (std::find(verbs.begin(), verbs.end(), c.verb) == verbs.end())
-      throw InputError(where + "unknown command '" + c.verb + "' (set, frame, click, screenshot, " +
-                       "frame-png, save, mutant, validate, overlay)");
+      throw InputError(where + "unknown command '" + c.verb + "' (set, frame, click, drag, " +
+                       "screenshot, frame-png, save, mutant, validate, overlay)");
     if (c.verb != "validate" && c.argument.empty())
       throw InputError(where + "'" + c.verb + "' needs an argument");
     if (c.verb == "frame") {
@@ -101,6 +102,12 @@ std::vector<Command> readCommands(const fs::path& file) {
       const long n = std::strtol(c.argument.c_str(), &end, 10);
       if (*end || n < 1 || n > 100000)
         throw InputError(where + "frame " + c.argument + ": expected a count of 1 to 100000");
+    }
+    if (c.verb == "drag") {
+      float dx = 0, dy = 0;
+      char end = 0;
+      if (std::sscanf(c.argument.c_str(), "%f %f %c", &dx, &dy, &end) != 2)
+        throw InputError(where + "drag " + c.argument + ": expected DX DY (pixels)");
     }
     if (c.verb == "overlay" && c.argument != "on" && c.argument != "off")
       throw InputError(where + "overlay " + c.argument + ": expected on or off");
@@ -263,8 +270,8 @@ class Viewer {
   std::deque<Command> commands_;
   std::string commands_file_;
   int wait_frames_ = 0;
-  int click_phase_ = 0;  // scripted click: 3 hover, 2 press, 1 release
-  ImVec2 click_at_{0, 0};
+  // Scripted mouse states, one a frame (position, left button down), fed to Dear ImGui's input.
+  std::deque<std::pair<ImVec2, bool>> mouse_script_;
   bool dirty_ = false;  // a scripted change not drawn yet
 };
 
@@ -327,6 +334,9 @@ void Viewer::sync() {
     if (changed) renderer_->setView(scene_);
     return;
   }
+  // A new renderer bakes the environment again: while a slider is held, the frame waits for it.
+  if (renderer_ && commands_file_.empty() && ImGui::GetCurrentContext() && ImGui::IsAnyItemActive())
+    return;
   try {
     rebuild();
     error_.clear();
@@ -409,8 +419,8 @@ void Viewer::applySet(const std::string& assignment) {
 // Runs the script's commands until one asks for frames; false once it is done.
 bool Viewer::runCommands() {
   if (wait_frames_ > 0) --wait_frames_;
-  if (click_phase_ > 0) --click_phase_;
-  while (wait_frames_ == 0 && click_phase_ == 0 && !commands_.empty()) {
+  if (!mouse_script_.empty()) mouse_script_.pop_front();
+  while (wait_frames_ == 0 && mouse_script_.empty() && !commands_.empty()) {
     const Command c = commands_.front();
     if ((c.verb == "screenshot") && dirty_) {  // the change shows in the next frame
       wait_frames_ = 1;
@@ -431,8 +441,15 @@ bool Viewer::runCommands() {
         // The centre of the control's own box (its left square for a checkbox).
         const auto [lo, hi] = it->second;
         const float side = hi.y - lo.y;
-        click_at_ = ImVec2(lo.x + std::min(side, hi.x - lo.x) * 0.5f, lo.y + side * 0.5f);
-        click_phase_ = 3;
+        const ImVec2 at(lo.x + std::min(side, hi.x - lo.x) * 0.5f, lo.y + side * 0.5f);
+        mouse_script_ = {{at, false}, {at, true}, {at, false}};  // hover, press, release
+        dirty_ = true;
+      } else if (c.verb == "drag") {  // in the frame, from its centre: orbits the camera
+        float dx = 0, dy = 0;
+        std::sscanf(c.argument.c_str(), "%f %f", &dx, &dy);
+        const ImVec2 a(kPanelWidth + scene_.width * 0.5f, scene_.height * 0.5f);
+        const ImVec2 half(a.x + dx * 0.5f, a.y + dy * 0.5f), b(a.x + dx, a.y + dy);
+        mouse_script_ = {{a, false}, {a, true}, {half, true}, {b, true}, {b, false}};
         dirty_ = true;
       } else if (c.verb == "screenshot") {
         screenshot(c.argument);
@@ -466,7 +483,7 @@ bool Viewer::runCommands() {
       throw InputError(where + e.what());
     }
   }
-  return !commands_.empty() || wait_frames_ > 0 || click_phase_ > 0;
+  return !commands_.empty() || wait_frames_ > 0 || !mouse_script_.empty();
 }
 
 // Dragging outside the panels orbits the camera around its target; the wheel moves it nearer.
@@ -676,10 +693,10 @@ int Viewer::run() {
     glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
-    if (click_phase_ > 0) {  // the scripted click, through Dear ImGui's own input
+    if (!mouse_script_.empty()) {  // a scripted click or drag, through Dear ImGui's own input
       ImGuiIO& io = ImGui::GetIO();
-      io.MousePos = click_at_;
-      io.MouseDown[0] = click_phase_ == 2;
+      io.MousePos = mouse_script_.front().first;
+      io.MouseDown[0] = mouse_script_.front().second;
     }
     ImGui::NewFrame();
     drawPanels();

@@ -11,6 +11,8 @@
 //   frame N            draw N frames
 //   click KEY          a mouse click through Dear ImGui's input (io.MousePos, io.MouseDown) on
 //                      the control KEY (its --set path: entities.sphere.material.maps.albedo)
+//   drag DX DY         a left-button drag from the frame's centre by (DX, DY) pixels, through the
+//                      same input: orbits the camera
 //   screenshot FILE    the window, panels included (PNG)
 //   frame-png FILE     the renderer's display frame alone, as `pbrcheck render` writes frame.png
 //   save FILE          the scene as a scene file

@@ -228,13 +228,15 @@ TEST_F(ViewerTest, SavedSceneRendersTheViewersFrame) {
   RecordProperty("values_differing", static_cast<int>(differ));
 }
 
-// Validate on the shipped shaders passes; with a frame mutant switched on it fails, and the heat
-// map shows over the frame.
+// Validate on the shipped shaders passes; with a frame mutant switched on in the Validate panel
+// it fails, and the heat map shows over the frame.
 TEST_F(ViewerTest, ValidatePassesAndCatchesAMutant) {
   write("commands.txt",
+        "click panel.Entities\n"  // collapsed, so that the mutants' list is in the window
+        "click panel.Validate\n"
         "validate\n"
         "screenshot pass.png\n"
-        "mutant ao-on-direct-light\n"
+        "click mutant.ao-on-direct-light\n"  // the panel's radio button
         "validate\n"
         "screenshot fail.png\n");
   const auto r = view("--commands commands.txt --width 320 --height 180 --bake-size 32");

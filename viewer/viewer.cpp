@@ -356,7 +356,8 @@ void Viewer::drawScene() {
   GLuint64 ns = 0;
   glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
   gpu_ms_ = static_cast<double>(ns) * 1e-6;
-  const bool heat = overlay_ && validation_ && heat_texture_;
+  // The heat map belongs to the frame it checked: after a change the frame shows again.
+  const bool heat = overlay_ && validation_ && heat_texture_ && !validation_stale_;
   const GLuint tex = heat ? heat_texture_ : renderer_->displayTexture();
   if (tex != blit_texture_) {
     glNamedFramebufferTexture(blit_fbo_, GL_COLOR_ATTACHMENT0, tex, 0);
@@ -442,6 +443,9 @@ bool Viewer::runCommands() {
         const auto [lo, hi] = it->second;
         const float side = hi.y - lo.y;
         const ImVec2 at(lo.x + std::min(side, hi.x - lo.x) * 0.5f, lo.y + side * 0.5f);
+        if (at.x < 0 || at.y < 0 || at.x >= width_ || at.y >= height_)
+          throw InputError("click " + c.argument +
+                           ": the control is outside the window (collapse a section above it)");
         mouse_script_ = {{at, false}, {at, true}, {at, false}};  // hover, press, release
         dirty_ = true;
       } else if (c.verb == "drag") {  // in the frame, from its centre: orbits the camera
@@ -583,9 +587,15 @@ void Viewer::drawPanels() {
                            ImGuiCond_Always);
   ImGui::Begin("pbrcheck view", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
   ImGui::PushItemWidth(-130.0f);
+  // A section's header, noted as "panel.NAME" for the commands file's click.
+  const auto header = [&](const char* name, ImGuiTreeNodeFlags flags = 0) {
+    const bool open = ImGui::CollapsingHeader(name, flags);
+    note(std::string("panel.") + name);
+    return open;
+  };
   if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", error_.c_str());
 
-  if (ImGui::CollapsingHeader("Global", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (header("Global", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::BeginCombo("environment", scene_.environment.source.c_str())) {
       for (const auto& env : environments_)
         if (ImGui::Selectable(fs::path(env).filename().string().c_str(),
@@ -595,7 +605,7 @@ void Viewer::drawPanels() {
     }
     ImGui::SliderFloat("env intensity", &scene_.environment.intensity, 0.0f, 4.0f);
   }
-  if (ImGui::CollapsingHeader("Camera")) {
+  if (header("Camera")) {
     auto& c = scene_.camera;
     int projection = c.perspective ? 0 : 1;
     ImGui::RadioButton("perspective", &projection, 0);
@@ -612,9 +622,9 @@ void Viewer::drawPanels() {
     ImGui::DragFloat("far", &c.far, 0.1f, c.near * 1.001f, 1e6f);
     ImGui::TextDisabled("drag in the frame to orbit, wheel to zoom");
   }
-  if (ImGui::CollapsingHeader("Entities", ImGuiTreeNodeFlags_DefaultOpen))
+  if (header("Entities", ImGuiTreeNodeFlags_DefaultOpen))
     for (auto& e : scene_.entities) entityPanel(e);
-  if (ImGui::CollapsingHeader("Light")) {
+  if (header("Light")) {
     auto& l = scene_.light;
     ImGui::Checkbox("enabled", &l.enabled);
     note("light.enabled");
@@ -626,7 +636,7 @@ void Viewer::drawPanels() {
     ImGui::ColorEdit3("light color", glm::value_ptr(l.color), ImGuiColorEditFlags_Float);
     ImGui::DragFloat("intensity", &l.intensity, 0.1f, 0.0f, 1e5f);
   }
-  if (ImGui::CollapsingHeader("Post")) {
+  if (header("Post")) {
     auto& p = scene_.post;
     int tm = static_cast<int>(p.tone_mapping);
     ImGui::Combo("tone mapping", &tm, "none\0reinhard\0aces\0pbr-neutral\0");
@@ -636,7 +646,7 @@ void Viewer::drawPanels() {
     ImGui::Combo("gamma", &g, "none\0srgb\0002.2\0");
     p.gamma = static_cast<scene::Gamma>(g);
   }
-  if (ImGui::CollapsingHeader("Validate")) {
+  if (header("Validate")) {
     if (ImGui::Button("validate this frame")) validate();
     note("validate");
     ImGui::SameLine();
@@ -669,7 +679,7 @@ void Viewer::drawPanels() {
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", m.description.c_str());
     }
   }
-  if (ImGui::CollapsingHeader("Frame time", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (header("Frame time", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Text("frame %.2f ms (wall, to glFinish)", wall_ms_);
     ImGui::Text("GPU %.2f ms (GL_TIME_ELAPSED)", gpu_ms_);
     ImGui::Text("loop %.1f ms, %d x %d, %zu triangles", loop_ms_, scene_.width, scene_.height,

@@ -27,7 +27,17 @@ void addReportCommand(CLI::App& app, ReportOptions& o) {
 int runReport(const ReportOptions& o) {
   std::vector<reports::ResultSet> sets;
   for (const auto& r : o.results) sets.push_back(reports::loadResultSet(r));
-  const reports::ReportOutcome outcome = reports::writeReport(sets, o.out);
+  reports::ReportOutcome outcome;
+  try {
+    outcome = reports::writeReport(sets, o.out);
+  } catch (const nlohmann::json::exception& e) {
+    // A value of the wrong type in a result (its structure is checked when it is read).
+    std::string files;
+    for (const auto& s : sets)
+      for (const auto* r : {&s.validate, &s.render, &s.render_check, &s.bake, &s.bench})
+        if (*r) files += (files.empty() ? "" : ", ") + (*r)->file.string();
+    throw InputError(files + ": malformed result: " + e.what());
+  }
   if (!o.quiet) {
     std::cout << "report: " << outcome.checks << " checks, " << outcome.failed << " failing";
     if (sets.size() == 2) std::cout << ", " << outcome.changed << " verdicts changed from A to B";

@@ -57,6 +57,11 @@ nlohmann::json parseJson(const std::string& text, const std::string& file) {
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     throw InputError(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": JSON " +
                      what);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond any double (1e999): "number overflow parsing '1e999'".
+    std::string what = e.what();
+    if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw InputError(file + ": JSON " + what);
   }
 }
 

@@ -257,8 +257,8 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
   I.post = program("render/shaders/fullscreen.vert", "render/shaders/post.frag", false);
   glCreateVertexArrays(1, &I.empty_vao);
 
-  I.environment = I.baker.bake(ibl::loadEnvironment(s.environment.source));
-
+  // The input files next, the environment first: a bad file should not wait for the bake either.
+  const Image environment = ibl::loadEnvironment(s.environment.source);
   for (const auto& e : s.entities) {
     if (!e.enabled) continue;
     if (e.mesh.kind == scene::MeshKind::kSkybox) {
@@ -355,6 +355,7 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
                 p.material >= 0 ? &model.materials[static_cast<size_t>(p.material)] : nullptr);
     }
   }
+  I.environment = I.baker.bake(environment);
   if (s.light.show_mesh) {
     I.meshes.push_back(std::make_unique<GpuMesh>(scene::uvSphere(16)));
     I.light_mesh = I.meshes.back().get();

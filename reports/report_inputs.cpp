@@ -1,10 +1,12 @@
 #include "reports/report_inputs.h"
 
 #include <algorithm>
+#include <functional>
 #include <vector>
 
 #include "io/error.h"
 #include "io/files.h"
+#include "io/json_reader.h"
 
 namespace pbrcheck::reports {
 namespace {
@@ -34,8 +36,115 @@ json parseFile(const fs::path& file) {
   const std::string text = readTextFile(file);
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number beyond any double
     throw InputError(file.string() + ": not JSON: " + e.what());
+  }
+}
+
+// --- The structure the report reads --------------------------------------------------------
+//
+// The report reads a result's values without checking for them (a key it reads must be there:
+// nlohmann's const operator[] on an absent key is undefined behaviour, and so is an array index
+// beyond the end). Each result is therefore checked for those keys when it is read, and a file
+// that lacks one is bad input, named with the JSON path.
+
+JsonReader object(const JsonReader& r) {
+  if (!r.json().is_object()) r.fail("expected an object");
+  return r;
+}
+
+// An array of objects, each passed to `each`.
+void objects(const JsonReader& r, const std::function<void(const JsonReader&)>& each = {}) {
+  const size_t n = r.arraySize();
+  for (size_t i = 0; i < n; ++i) {
+    const JsonReader e = object(r.at(i));
+    if (each) each(e);
+  }
+}
+
+// Keys that must be there, of any type.
+void present(const JsonReader& r, std::initializer_list<const char*> keys) {
+  for (const char* key : keys) r[key];  // fails where the key is absent
+}
+
+void strings(const JsonReader& r, std::initializer_list<const char*> keys) {
+  for (const char* key : keys) r[key].string();
+}
+
+// {"list": [{"caught_by": ["D", ...], ...}, ...], ...}, where it is an object at all.
+void checkMutants(const JsonReader& m) {
+  if (!m.json().is_object()) return;
+  objects(m["list"], [](const JsonReader& e) {
+    const JsonReader by = e["caught_by"];
+    for (size_t i = 0; i < by.arraySize(); ++i) by.at(i).string();
+  });
+}
+
+// A term's error profile: "bins" values in each of its arrays.
+void checkProfile(const JsonReader& p) {
+  object(p);
+  const int64_t bins = p.has("bins") ? p["bins"].integer(0, 1 << 20) : 0;
+  for (const char* key : {"values", "max_error_over_tolerance"})
+    if (bins > 0 && static_cast<int64_t>(p[key].arraySize()) < bins)
+      p[key].fail("expected " + std::to_string(bins) + " values (bins), got " +
+                  std::to_string(p[key].arraySize()));
+}
+
+void checkValidate(const JsonReader& v) {
+  objects(v["terms"], [](const JsonReader& t) {
+    for (const char* key : {"by_roughness", "by_NoV"})
+      if (t.has(key)) checkProfile(t[key]);
+  });
+  object(v["sweep"]);
+  object(v["tolerance"]);
+  present(v, {"model"});
+  const JsonReader images = object(v["images"]);  // {} for validate --json (take() adds it)
+  if (images.has("dfg")) strings(object(images["dfg"]), {"gpu", "reference", "error"});
+  if (images.has("prefiltered")) {
+    objects(images["prefiltered"], [](const JsonReader& p) {
+      objects(p["levels"], [](const JsonReader& l) { strings(l, {"image"}); });
+    });
+    present(v, {"ibl"});  // each level is captioned with the IBL checks of its environment
+  }
+  if (images.has("frame")) {
+    strings(object(images["frame"]), {"gpu", "reference", "error"});
+    present(v, {"frame"});
+  }
+  if (v.has("mutants")) checkMutants(v["mutants"]);
+  if (v.has("ibl")) {
+    const JsonReader ibl = object(v["ibl"]);
+    objects(ibl["equivalence"], [](const JsonReader& e) {
+      present(e, {"bake", "lookups", "lookups_compensated"});
+    });
+    objects(ibl["accuracy"], [](const JsonReader& a) {
+      if (a.has("prefiltered"))
+        objects(a["prefiltered"], [](const JsonReader& l) { present(l, {"relative_error"}); });
+    });
+    for (const char* key : {"accuracy_checks", "split_sum", "furnace"}) objects(ibl[key]);
+    present(ibl, {"equivalence_bake", "accuracy_bake"});
+    if (ibl.has("mutants")) checkMutants(ibl["mutants"]);
+  }
+  if (v.has("frame")) {
+    const JsonReader frame = object(v["frame"]);
+    present(object(frame["check"]), {"rows"});
+    if (frame.has("mutants")) checkMutants(frame["mutants"]);
+  }
+}
+
+void checkStructure(Kind kind, const json& doc, const fs::path& file) {
+  const JsonReader r(doc, file.string());
+  switch (kind) {
+    case Kind::kValidate:
+      return checkValidate(r);
+    case Kind::kRender:
+      return present(r, {"timing_ms", "scene"});
+    case Kind::kBake:
+      object(r["params"])["level_roughness"].arraySize();
+      return present(r, {"timing_ms"});
+    case Kind::kBench:        // read by bench::parseBenchmarkJson, which checks what it reads
+    case Kind::kRenderCheck:  // "rows", which identifies it
+    case Kind::kNone:
+      return;
   }
 }
 
@@ -46,7 +155,11 @@ void take(ResultSet& set, const fs::path& file, json doc, bool explicit_file) {
                        " (the first is " + slot->file.string() + "); give each run its own folder");
     slot = ResultFile{file, std::move(doc)};
   };
-  switch (kindOf(doc)) {
+  const Kind kind = kindOf(doc);
+  // validate --json writes no images (validate --out does): none to show.
+  if (kind == Kind::kValidate && !doc.contains("images")) doc["images"] = json::object();
+  checkStructure(kind, doc, file);
+  switch (kind) {
     case Kind::kValidate:
       return put(set.validate, "validate");
     case Kind::kRender:

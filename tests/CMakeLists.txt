@@ -84,3 +84,6 @@ if(PBRCHECK_HAVE_VIEWER)
   add_dependencies(viewer_test pbrcheck)
   set_tests_properties(viewer_test PROPERTIES TIMEOUT 600)
 endif()
+# The bad-input corpus (tests/corpus/corpus.json): every subcommand on every bad file, exit 2.
+pbrcheck_test(bad_input_corpus_test bad_input_corpus_test.cpp)
+add_dependencies(bad_input_corpus_test pbrcheck)

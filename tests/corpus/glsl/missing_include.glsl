@@ -1,0 +1,2 @@
+// Includes a file that does not exist beside it.
+#include "no_such_brdf_part.glsl"

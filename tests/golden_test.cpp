@@ -73,8 +73,15 @@ Verdict judge(const fs::path& rendered, const fs::path& golden) {
 
 std::string renderArgs(const nlohmann::json& c, const fs::path& out) {
   std::string args = "render --quiet -o " + out.string();
-  for (const auto& a : goldens()["render"]) args += " " + a.get<std::string>();
-  for (const auto& s : c["set"]) args += " --set '" + s.get<std::string>() + "'";
+  for (const auto& a : goldens()["render"]) {
+    args += ' ';
+    args += a.get<std::string>();
+  }
+  for (const auto& s : c["set"]) {
+    args += " --set '";  // appended piece by piece: GCC 12 sees a false -Wrestrict in a + b + c
+    args += s.get<std::string>();
+    args += "'";
+  }
   return args;
 }
 

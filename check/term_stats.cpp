@@ -105,7 +105,10 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
   size_t bin = 0;
   if (w.relative > 0.0) {
     const double position = (std::log10(w.relative) - kMinExponent) * kBinsPerDecade;
-    bin = position < 0.0 ? 1 : std::min(histogram_.size() - 1, 1 + static_cast<size_t>(position));
+    // Clamped before the conversion: an infinite relative error (a NaN where the reference is
+    // finite) goes to the last bin, and converting inf to size_t would be undefined.
+    const double last = static_cast<double>(histogram_.size() - 1);
+    bin = position < 0.0 ? 1 : static_cast<size_t>(std::min(last, 1.0 + position));
   }
   ++histogram_[bin];
   keepWorse(s_.worst, w, true);

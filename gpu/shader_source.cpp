@@ -1,5 +1,6 @@
 #include "gpu/shader_source.h"
 
+#include <charconv>
 #include <regex>
 #include <sstream>
 
@@ -152,9 +153,11 @@ std::string mapCompilerLog(const std::string& log, const std::vector<std::string
   static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\):\s*)");
   static const std::regex nvidia(R"(^(\d+)\((\d+)\)\s*:\s*)");
   static const std::regex amd(R"(^(ERROR|WARNING):\s*(\d+):(\d+):\s*)");
+  // A number too large for size_t (std::stoul would throw) is no source string either.
   auto fileName = [&](const std::string& n) {
-    const size_t i = std::stoul(n);
-    return i < files.size() ? files[i] : "source " + n;
+    size_t i = 0;
+    const bool parsed = std::from_chars(n.data(), n.data() + n.size(), i).ec == std::errc();
+    return parsed && i < files.size() ? files[i] : "source " + n;
   };
   std::ostringstream out;
   for (const auto& line : splitLines(log)) {

@@ -494,9 +494,12 @@ std::vector<int> rootNodes(const Gltf& g) {
 }
 
 // Adds the primitives of node `index` and its descendants. `referrer` names who refers to it
-// ("scene", "node 2"); `on_path` marks its ancestors, so that a cycle is an error.
+// ("scene", "node 2"); `on_path` marks its ancestors, so that a cycle is an error, and
+// `reached_from` names who referred to each node reached so far: a node reached twice is an error
+// (glTF 2.0, 3.5.1: disjoint trees, each node with one parent at most), else nodes that list the
+// next one twice would draw it 2^n times.
 void addNode(const Gltf& g, int index, const std::string& referrer, const glm::dmat4& parent,
-             std::vector<bool>& on_path, GltfModel& out) {
+             std::vector<bool>& on_path, std::vector<std::string>& reached_from, GltfModel& out) {
   const auto& nodes = g.model.nodes;
   if (index < 0 || static_cast<size_t>(index) >= nodes.size())
     g.fail(referrer + ": node " + std::to_string(index) + " does not exist (the file has " +
@@ -504,6 +507,11 @@ void addNode(const Gltf& g, int index, const std::string& referrer, const glm::d
   const std::string name = "node " + std::to_string(index);
   if (on_path[static_cast<size_t>(index)])
     g.fail(name + " is its own ancestor (the node hierarchy has a cycle)");
+  std::string& first_referrer = reached_from[static_cast<size_t>(index)];
+  if (!first_referrer.empty())
+    g.fail(name + " is referred to twice (by " + first_referrer + " and by " + referrer +
+           "): glTF requires each node to have one parent at most");
+  first_referrer = referrer;
   const tinygltf::Node& node = nodes[static_cast<size_t>(index)];
   const glm::dmat4 world = parent * localTransform(g, index);
   if (node.mesh >= 0) {
@@ -522,7 +530,7 @@ void addNode(const Gltf& g, int index, const std::string& referrer, const glm::d
     }
   }
   on_path[static_cast<size_t>(index)] = true;
-  for (int child : node.children) addNode(g, child, name, world, on_path, out);
+  for (int child : node.children) addNode(g, child, name, world, on_path, reached_from, out);
   on_path[static_cast<size_t>(index)] = false;
 }
 
@@ -634,7 +642,9 @@ GltfModel loadGltf(const fs::path& file) {
   GltfModel out;
   for (size_t i = 0; i < model.materials.size(); ++i) out.materials.push_back(readMaterial(g, i));
   std::vector<bool> on_path(model.nodes.size(), false);
-  for (int root : rootNodes(g)) addNode(g, root, "scene", glm::dmat4(1.0), on_path, out);
+  std::vector<std::string> reached_from(model.nodes.size());
+  for (int root : rootNodes(g))
+    addNode(g, root, "scene", glm::dmat4(1.0), on_path, reached_from, out);
   if (out.triangles() == 0) g.fail("the scene draws no triangles");
   return out;
 }

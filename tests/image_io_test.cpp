@@ -344,6 +344,26 @@ TEST_F(ImageIoTest, OversizedAndZeroSizedHeadersAreRefusedBeforeReadingPixels) {
             path("flat.hdr") + ": zero-sized image (16 x 0)");
 }
 
+// An OpenEXR attribute that claims more bytes than the file has is refused before OpenEXR sees it
+// (OpenEXR 3.1 allocated the claimed size first: 1.8 GB for a 429-byte file, found by
+// fuzz/environment_fuzzer.cpp), whatever the file's name.
+TEST_F(ImageIoTest, ExrAttributeLargerThanTheFileIsRefusedBeforeOpenExrAllocatesIt) {
+  writeExr(path("good.exr"), pattern(4, 2, 3), {.attributes = {{"capDate", "2026:12:13"}}});
+  std::string bytes = readBytes(path("good.exr"));
+  const std::string attribute("capDate\0string\0", 15);
+  const size_t at = bytes.find(attribute);
+  ASSERT_NE(at, std::string::npos);
+  const int32_t claimed = 1852795155;
+  bytes.replace(at + attribute.size(), 4, reinterpret_cast<const char*>(&claimed), 4);
+  writeBytes(path("claims.exr"), bytes);
+  writeBytes(path("claims.png"), bytes);
+  for (const char* name : {"claims.exr", "claims.png"})
+    EXPECT_EQ(errorOf([&] { readImage(path(name)); }),
+              path(name) + ": corrupt or truncated image: OpenEXR attribute \"capDate\" claims " +
+                  "1852795155 bytes, the file has " + std::to_string(bytes.size()));
+  EXPECT_NO_THROW(readImage(path("good.exr")));
+}
+
 TEST_F(ImageIoTest, WriteIntoMissingFolderFailsAndCreatesNothing) {
   const fs::path target = dir_ / "no" / "such" / "a.exr";
   EXPECT_THAT(errorOf([&] { writeExr(target, pattern(4, 4, 3)); }),

@@ -593,6 +593,13 @@ const Broken kBroken[] = {
        f.doc["nodes"] = json::array({{{"mesh", 0}, {"children", {1}}}, {{"children", {0}}}});
      },
      "node 0 is its own ancestor (the node hierarchy has a cycle)"},
+    // A node listing the next one twice, n deep, drew it 2^n times (hung on a 1.5 kB file).
+    {"NodeWithTwoParents",
+     [](GltfFiles& f) {
+       f.doc["nodes"] = json::array({{{"children", {1, 1}}}, {{"mesh", 0}}});
+     },
+     "node 1 is referred to twice (by node 0 and by node 0): glTF requires each node to have one "
+     "parent at most"},
     {"MissingChild", [](GltfFiles& f) { f.doc["nodes"][0]["children"] = {5}; },
      "node 0: node 5 does not exist (the file has 1)"},
     {"MissingMesh", [](GltfFiles& f) { f.doc["nodes"][0]["mesh"] = 2; },

@@ -95,6 +95,9 @@ TEST(CompilerLog, MapsMesaNvidiaAndAmdFormats) {
   EXPECT_EQ(mapCompilerLog("ERROR: 1:3: 'x' : undeclared identifier\n", files),
             "brdf/brdf.glsl:3: ERROR: 'x' : undeclared identifier\n");
   EXPECT_EQ(mapCompilerLog("some other line\n", files), "some other line\n");
+  // Found by fuzz/shader_source_fuzzer.cpp: a string number beyond size_t threw std::out_of_range.
+  EXPECT_EQ(mapCompilerLog("99999999999999999999999:2(1): error: x\n", files),
+            "source 99999999999999999999999:2:1: error: x\n");
 }
 
 }  // namespace

@@ -10,6 +10,25 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PBRCHECK_LONG_TESTS "Register the long sweeps (ctest -L long)" ON)
+option(PBRCHECK_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PBRCHECK_FUZZ "Build the libFuzzer targets of fuzz/ (clang; ctest -L fuzz)" OFF)
+
+# --- Sanitizers (CMakePresets.json: presets asan and fuzz; README, "Sanitizers and fuzzing") ---
+# Flags for every target defined below. Debian's libraries (OpenImageIO, oneTBB, Mesa, ...) are not
+# instrumented; ASan still checks their heap through its malloc.
+if(PBRCHECK_SANITIZE OR PBRCHECK_FUZZ)
+  set(PBRCHECK_SANITIZERS address,undefined)
+  if(PBRCHECK_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      message(FATAL_ERROR "PBRCHECK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    # Coverage instrumentation for every library a fuzzer links; fuzz/ adds libFuzzer's main.
+    set(PBRCHECK_SANITIZERS fuzzer-no-link,${PBRCHECK_SANITIZERS})
+  endif()
+  add_compile_options(-fsanitize=${PBRCHECK_SANITIZERS} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # --- Dependencies: Debian packages, found the standard way (setup.sh installs them) ---------
 find_package(PkgConfig REQUIRED)
@@ -31,8 +50,8 @@ get_target_property(OIIO_INCLUDES OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIR
 list(FILTER OIIO_INCLUDES EXCLUDE REGEX "/opencv4$")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${OIIO_INCLUDES}")
 
-# The project's own code builds without warnings.
-set(PBRCHECK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
+# The project's own code builds without warnings (GCC and clang); third-party code is not held to it.
+set(PBRCHECK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers -Werror)
 
 # --- Version and commit, refreshed on every build -----------------------------------------
 set(PBRCHECK_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/reports/version.h)
@@ -137,3 +156,6 @@ endif()
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(PBRCHECK_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -9,6 +9,9 @@ cd "$(dirname "$0")"
 packages=(
   # toolchain
   g++ cmake ninja-build pkg-config git
+  # sanitizers and fuzzing (CMakePresets.json asan, fuzz): clang, its ASan/UBSan runtimes and
+  # libFuzzer, llvm-symbolizer for the reports' stack traces
+  clang libclang-rt-14-dev llvm
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # maths, images, JSON, command line

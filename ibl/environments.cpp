@@ -146,7 +146,7 @@ Image builtinEnvironment(const std::string& name, int width, int height) {
   return img;
 }
 
-Image loadEnvironment(const std::string& spec) {
+Image loadEnvironment(const std::string& spec, const ImageReadOptions& options) {
   const std::string prefix = "builtin:";
   if (spec.rfind(prefix, 0) == 0) {
     const std::string name = spec.substr(prefix.size());
@@ -157,7 +157,9 @@ Image loadEnvironment(const std::string& spec) {
     }
     return builtinEnvironment(name);
   }
-  Image img = readImage(spec, {});
+  ImageReadOptions rgb = options;
+  rgb.channels = 3;
+  Image img = readImage(spec, rgb);
   if (img.height == 6 * img.width) return sixFaceToEquirect(img, spec);
   if (img.width != 2 * img.height)
     throw InputError(spec +

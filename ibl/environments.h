@@ -29,7 +29,8 @@ Image builtinEnvironment(const std::string& name, int width = 1024, int height =
 // "builtin:NAME" or a file: an equirectangular .hdr/.exr/.png, or a six-face EXR (a vertical strip
 // of six square faces in OpenGL order and orientation, as `pbrcheck bake` writes), which is
 // resampled to an equirect image of 4n x 2n. InputError naming the file and the first bad texel
-// for NaN, Inf, negative or missing data.
-Image loadEnvironment(const std::string& spec);
+// for NaN, Inf, negative or missing data. `options` are readImage's (the fuzzer lowers the size
+// limits; the channels are always 3).
+Image loadEnvironment(const std::string& spec, const ImageReadOptions& options = {});
 
 }  // namespace pbrcheck::ibl

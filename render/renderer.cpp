@@ -25,7 +25,7 @@ namespace {
 
 using scene::MapKind;
 
-constexpr GLuint kEnvUnit = 4;                         // ibl/cubemap.glsl
+// Unit 4 is the environment's: PBR_ENV_BINDING of ibl/cubemap.glsl, bound by ibl::Baker.
 constexpr GLuint kHeightUnit = 7;                      // frame.vert
 constexpr GLuint kMapUnits[] = {0, 1, 2, 3, 5, 6, 8};  // frame.frag, albedo .. opacity
 constexpr GLuint kRecordBinding = 2, kSkyRecordBinding = 3;

@@ -79,6 +79,21 @@ pbrcheck_test(report_browser_test report_browser_test.cpp)
 add_dependencies(report_browser_test pbrcheck)
 pbrcheck_test(watchdog_test watchdog_test.cpp)
 add_dependencies(watchdog_test pbrcheck)
+
+# The unit tests: no GPU, no EGL context, no pbrcheck binary (ctest -L unit; what CI runs under
+# AddressSanitizer + UndefinedBehaviorSanitizer, README "Sanitizers and fuzzing").
+set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test reciprocity_test white_furnace_test
+    glsl_float_test shader_source_test sweep_test term_stats_test chi2_test scene_test mesh_test
+    textures_test bench_compare_test dfg_test cubemap_test irradiance_test environment_test
+    image_io_test progress_test)
+set_tests_properties(${PBRCHECK_UNIT_TESTS} PROPERTIES LABELS unit)
+if(PBRCHECK_SANITIZE)
+  # Leaks inside third-party libraries only are suppressed (cmake/lsan.supp).
+  set_tests_properties(${PBRCHECK_UNIT_TESTS} PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1;\
+LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/cmake/lsan.supp:print_suppressions=0;\
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
 pbrcheck_test(determinism_test determinism_test.cpp)
 add_dependencies(determinism_test pbrcheck)
 pbrcheck_test(crash_safety_test crash_safety_test.cpp)

@@ -1,0 +1,3 @@
+// a comment first
+#version 450 core
+#include "versioned.glsl"

@@ -1,0 +1,2 @@
+void f() {}
+#version 450 core

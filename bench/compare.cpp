@@ -59,14 +59,18 @@ void addRepetition(const JsonReader& entry, std::map<std::string, BenchmarkRuns>
 
 // --- Statistics -------------------------------------------------------------------------------
 
+}  // namespace
+
 double median(std::vector<double> x) {
-  if (x.empty()) return 0.0;
+  if (x.empty()) return NAN;
   const size_t h = x.size() / 2;
   std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(h), x.end());
   const double upper = x[h];
   if (x.size() % 2 == 1) return upper;
   return 0.5 * (upper + *std::max_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(h)));
 }
+
+namespace {
 
 // compare.py's calculate_change: (new - old) / |old|, and the change relative to the mean of the
 // two where old is 0.
@@ -262,8 +266,9 @@ std::vector<BenchmarkDelta> compareRuns(const std::map<std::string, BenchmarkRun
     d.name = name;
     d.baseline_n = static_cast<int>(old_runs.real_ns.size());
     d.current_n = static_cast<int>(new_runs.real_ns.size());
-    d.baseline_median_ns = median(old_runs.real_ns);
-    d.current_median_ns = median(new_runs.real_ns);
+    // 0 for the side a benchmark is missing from.
+    d.baseline_median_ns = old_runs.real_ns.empty() ? 0.0 : median(old_runs.real_ns);
+    d.current_median_ns = new_runs.real_ns.empty() ? 0.0 : median(new_runs.real_ns);
     d.missing = d.baseline_n == 0 || d.current_n == 0;
     if (!d.missing) {
       d.relative_change = relativeChange(d.baseline_median_ns, d.current_median_ns);

@@ -24,6 +24,9 @@ std::map<std::string, BenchmarkRuns> readBenchmarkJson(const std::filesystem::pa
 std::map<std::string, BenchmarkRuns> parseBenchmarkJson(const std::string& text,
                                                         const std::string& file_name);
 
+// The median of the values (the mean of the two middle ones for an even count); NaN for none.
+double median(std::vector<double> values);
+
 // Two-sided Mann-Whitney U test (normal approximation with tie and continuity corrections, exact
 // for samples of 8 or fewer each): the p-value of "a and b come from the same distribution".
 double mannWhitneyPValue(const std::vector<double>& a, const std::vector<double>& b);

@@ -108,13 +108,6 @@ void registerFrame(const std::string& name, std::function<void(benchmark::State&
 
 std::string resolution(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 std::string registerFrameBenchmarks(const FrameBenchOptions& o) {

@@ -1030,19 +1030,12 @@ struct Matrix {
   std::map<std::string, bench::BenchmarkRuns> runs;
 };
 
-double medianOf(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 Matrix matrixOf(const ResultFile& f) {
   Matrix m;
   m.runs = bench::parseBenchmarkJson(f.doc.dump(), f.file.string());
   static const std::regex kCell(R"(Frame/([a-z]+)/r([0-9.]+)/([0-9]+x[0-9]+)(/manual_time)?)");
   for (const auto& [name, r] : m.runs) {
-    const double ms = medianOf(r.real_ns) / 1e6;
+    const double ms = bench::median(r.real_ns) / 1e6;
     std::smatch s;
     if (std::regex_match(name, s, kCell))
       m.cells[{s[1], s[2], s[3]}] = ms;
@@ -1220,7 +1213,8 @@ void Report::bench() {
     for (const auto& x : m) {
       const auto it = x ? x->runs.find(name) : decltype(x->runs.end()){};
       body_ << "<td>"
-            << escape(x && it != x->runs.end() ? format(medianOf(it->second.real_ns) / 1e6) : "-")
+            << escape(x && it != x->runs.end() ? format(bench::median(it->second.real_ns) / 1e6)
+                                               : "-")
             << "</td>";
     }
     body_ << "</tr>\n";

@@ -106,15 +106,91 @@ struct GpuTexture {
   GpuTexture& operator=(const GpuTexture&) = delete;
 };
 
+// What a glTF primitive brings to its entity's factors and transform (a sphere: nothing): kept,
+// so that a change of the entity's factors or transform is applied without loading the model.
+struct Primitive {
+  bool gltf = false;          // a glTF primitive (else the entity's own sphere)
+  glm::mat4 transform{1.0f};  // glTF: the node's, under the entity's
+  bool material = false;      // glTF: it has a material (else the default one)
+  glm::vec4 base_color{1.0f};
+  float roughness = 1.0f, metallic = 1.0f, normal_scale = 1.0f;
+  glm::vec3 emissive{0.0f};
+  bool emissive_texture = false, blend = false;
+};
+
+Primitive primitiveOf(const scene::GltfPrimitive* primitive, const scene::GltfMaterial* g) {
+  Primitive p;
+  if (!primitive) return p;
+  p.gltf = true;
+  p.transform = primitive->transform;
+  if (!g) return p;
+  p.material = true;
+  p.base_color = g->base_color_factor;
+  p.roughness = g->roughness_factor;
+  p.metallic = g->metallic_factor;
+  p.normal_scale = g->normal_scale;
+  p.emissive = g->emissive_factor;
+  p.emissive_texture = !g->emissive_texture.empty();
+  p.blend = g->alpha_mode == "BLEND";
+  return p;
+}
+
 struct Draw {
   DrawInfo info;
-  DrawInfo original;  // as loaded, before setMaterialOverride
+  DrawInfo original;  // from the scene, before setMaterialOverride
+  size_t entity = 0;  // its entity's index in the scene
+  Primitive primitive;
   const GpuMesh* mesh = nullptr;
   const GpuTexture* maps[7] = {};  // albedo .. opacity
   const GpuTexture* height = nullptr;
   float displacement_scale = 0.0f;
   glm::vec3 center{0.0f};  // world-space centre, for sorting transparent draws
 };
+
+// The draw's transform and material factors from its entity (the maps it has are loaded already):
+// what the constructor sets and Renderer::update sets again.
+void applyEntity(Draw& d, const scene::Entity& e) {
+  const scene::Material& m = e.material;
+  const Primitive& g = d.primitive;
+  DrawInfo& i = d.original;
+  const glm::mat4 entity_model = e.transform.matrix();
+  i.model = g.gltf ? entity_model * g.transform : entity_model;
+  i.color = m.color * glm::vec3(g.base_color);
+  i.roughness = m.roughness * g.roughness;
+  i.metalness = m.metalness * g.metallic;
+  // The model's emissive factor scales its emissive texture: with the scene's emissive map off,
+  // the model's glow goes too (a colour the scene sets stays).
+  glm::vec3 emissive = m.emissive;
+  if (g.material && m.emissive == glm::vec3(0.0f) &&
+      (!g.emissive_texture || m.map(MapKind::kEmissive).enabled))
+    emissive = g.emissive;
+  i.emissive = emissive * m.emissive_strength;
+  i.opacity = m.opacity * g.base_color.a;
+  i.normal_scale = m.normal_scale * g.normal_scale;
+  d.displacement_scale = d.height ? m.displacement_scale : 0.0f;
+  i.displaced = d.height && m.displacement_scale > 0.0f;
+  i.transparent =
+      (i.maps & (1 << static_cast<int>(MapKind::kOpacity))) || i.opacity < 1.0f || g.blend;
+  d.center = glm::vec3(i.model * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+}
+
+// The draw as drawn: its entity's values under the benchmark's override (setMaterialOverride).
+DrawInfo overridden(const DrawInfo& original, std::optional<float> roughness,
+                    std::optional<int> maps) {
+  constexpr int kDisplacementBit = 1 << static_cast<int>(MapKind::kDisplacement);
+  constexpr int kOpacityBit = 1 << static_cast<int>(MapKind::kOpacity);
+  DrawInfo i = original;
+  if (roughness) i.roughness = *roughness;
+  if (maps) {
+    i.maps = original.maps & *maps;
+    i.displaced = original.displaced && (*maps & kDisplacementBit);
+  }
+  // Still transparent unless the opacity map, its only reason, was switched off.
+  i.transparent =
+      original.transparent &&
+      ((i.maps & kOpacityBit) || !(original.maps & kOpacityBit) || original.opacity < 1.0f);
+  return i;
+}
 
 struct Target {
   int width = 0, height = 0;
@@ -215,6 +291,8 @@ struct Renderer::Impl {
   std::vector<DrawInfo> infos;
   GpuMesh* light_mesh = nullptr;
   bool skybox = false;
+  std::optional<float> roughness_override;  // setMaterialOverride's
+  std::optional<int> maps_override;
   gpu::Program frame, frame_record, depth_only, skybox_program, skybox_record, post, unlit;
   GLuint empty_vao = 0;
   Target target;
@@ -235,6 +313,14 @@ struct Renderer::Impl {
     if (it == textures.end())
       it = textures.emplace(key, std::make_unique<GpuTexture>(make(), exact, clamp_v, key)).first;
     return it->second.get();
+  }
+
+  // Every draw as drawn from its entity's values and the override.
+  void applyOverride() {
+    for (size_t k = 0; k < draws.size(); ++k) {
+      draws[k].info = overridden(draws[k].original, roughness_override, maps_override);
+      infos[k] = draws[k].info;
+    }
   }
 };
 
@@ -259,34 +345,23 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
 
   // The input files next, the environment first: a bad file should not wait for the bake either.
   const Image environment = ibl::loadEnvironment(s.environment.source);
-  for (const auto& e : s.entities) {
+  for (size_t entity = 0; entity < s.entities.size(); ++entity) {
+    const scene::Entity& e = s.entities[entity];
     if (!e.enabled) continue;
     if (e.mesh.kind == scene::MeshKind::kSkybox) {
       I.skybox = true;
       continue;
     }
-    const glm::mat4 entity_model = e.transform.matrix();
     const auto& m = e.material;
-    auto addDraw = [&](const scene::MeshData& data, const glm::mat4& model,
+    auto addDraw = [&](const scene::MeshData& data, const scene::GltfPrimitive* primitive,
                        const scene::GltfMaterial* g) {
       I.meshes.push_back(std::make_unique<GpuMesh>(data));
       Draw d;
       d.mesh = I.meshes.back().get();
-      d.info.entity = e.name;
-      d.info.model = model;
-      d.info.triangles = data.indices.size() / 3;
-      d.info.color = m.color * (g ? glm::vec3(g->base_color_factor) : glm::vec3(1.0f));
-      d.info.roughness = m.roughness * (g ? g->roughness_factor : 1.0f);
-      d.info.metalness = m.metalness * (g ? g->metallic_factor : 1.0f);
-      // The model's emissive factor scales its emissive texture: with the scene's emissive map off,
-      // the model's glow goes too (a colour the scene sets stays).
-      glm::vec3 emissive = m.emissive;
-      if (g && m.emissive == glm::vec3(0.0f) &&
-          (g->emissive_texture.empty() || m.map(MapKind::kEmissive).enabled))
-        emissive = g->emissive_factor;
-      d.info.emissive = emissive * m.emissive_strength;
-      d.info.opacity = m.opacity * (g ? g->base_color_factor.a : 1.0f);
-      d.info.normal_scale = m.normal_scale * (g ? g->normal_scale : 1.0f);
+      d.entity = entity;
+      d.primitive = primitiveOf(primitive, g);
+      d.original.entity = e.name;
+      d.original.triangles = data.indices.size() / 3;
       for (int k = 0; k < scene::kMapKinds; ++k) {
         const auto kind = static_cast<MapKind>(k);
         const scene::MapSlot& slot = m.map(kind);
@@ -332,26 +407,22 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
             exact, file.empty());
         if (kind == MapKind::kDisplacement) {
           d.height = tex;
-          d.displacement_scale = m.displacement_scale;
-          d.info.displaced = m.displacement_scale > 0.0f;
         } else {
           d.maps[k] = tex;
-          d.info.maps |= 1 << k;
+          d.original.maps |= 1 << k;
         }
       }
-      d.info.transparent = (d.info.maps & (1 << static_cast<int>(MapKind::kOpacity))) ||
-                           d.info.opacity < 1.0f || (g && g->alpha_mode == "BLEND");
-      d.center = glm::vec3(model * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-      d.original = d.info;
+      applyEntity(d, e);
+      d.info = d.original;
       I.draws.push_back(d);
       I.infos.push_back(d.info);
     };
     if (e.mesh.kind == scene::MeshKind::kUvSphere) {
-      addDraw(scene::uvSphere(e.mesh.segments), entity_model, nullptr);
+      addDraw(scene::uvSphere(e.mesh.segments), nullptr, nullptr);
     } else {
       const scene::GltfModel model = scene::loadGltf(e.mesh.file);
       for (const auto& p : model.primitives)
-        addDraw(p.mesh, entity_model * p.transform,
+        addDraw(p.mesh, &p,
                 p.material >= 0 ? &model.materials[static_cast<size_t>(p.material)] : nullptr);
     }
   }
@@ -373,32 +444,42 @@ void Renderer::setFrameSize(int width, int height) {
 }
 
 void Renderer::setMaterialOverride(std::optional<float> roughness, std::optional<int> maps) {
-  constexpr int kDisplacementBit = 1 << static_cast<int>(MapKind::kDisplacement);
-  for (size_t k = 0; k < impl_->draws.size(); ++k) {
-    Draw& d = impl_->draws[k];
-    d.info = d.original;
-    if (roughness) d.info.roughness = *roughness;
-    if (maps) {
-      d.info.maps = d.original.maps & *maps;
-      d.info.displaced = d.original.displaced && (*maps & kDisplacementBit);
-    }
-    // Still transparent unless the opacity map, its only reason, was switched off.
-    const int opacity_bit = 1 << static_cast<int>(MapKind::kOpacity);
-    d.info.transparent =
-        d.original.transparent && ((d.info.maps & opacity_bit) ||
-                                   !(d.original.maps & opacity_bit) || d.original.opacity < 1.0f);
-    impl_->infos[k] = d.info;
-  }
+  impl_->roughness_override = roughness;
+  impl_->maps_override = maps;
+  impl_->applyOverride();
 }
 const ibl::BakeResult& Renderer::environment() const { return impl_->environment; }
 
-void Renderer::setView(const scene::Scene& s) {
-  scene_.camera = s.camera;
-  const bool show_mesh = scene_.light.show_mesh;
-  scene_.light = s.light;
-  scene_.light.show_mesh = show_mesh;
-  scene_.post = s.post;
-  scene_.environment.intensity = s.environment.intensity;
+namespace {
+
+// The part of a scene that only a new Renderer can show: the environment's file (the bake), every
+// entity's name, enabled flag and mesh, every map's switch, file and channel, the light's mesh.
+nlohmann::json structuralJson(const scene::Scene& s) {
+  nlohmann::json j = scene::toJson(s);
+  for (const char* key : {"width", "height", "camera", "post"}) j.erase(key);
+  j["environment"].erase("intensity");
+  j["light"] = {{"show_mesh", s.light.show_mesh}};
+  for (auto& e : j["entities"]) {
+    e.erase("transform");
+    nlohmann::json maps = std::move(e["material"]["maps"]);
+    e["material"] = {{"maps", std::move(maps)}};
+  }
+  return j;
+}
+
+}  // namespace
+
+bool needsRebuild(const scene::Scene& drawn, const scene::Scene& next) {
+  return structuralJson(drawn) != structuralJson(next);
+}
+
+bool Renderer::update(const scene::Scene& s) {
+  if (needsRebuild(scene_, s)) return false;
+  Impl& I = *impl_;
+  for (Draw& d : I.draws) applyEntity(d, s.entities[d.entity]);
+  I.applyOverride();
+  scene_ = s;
+  return true;
 }
 
 unsigned Renderer::displayTexture() const { return impl_->target.display; }

@@ -63,6 +63,11 @@ struct Frame {
   double gpu_ms = 0.0;       // wall time of the passes, glFinish after
 };
 
+// Whether a Renderer of `drawn` can show `next` only as a new Renderer: another environment file,
+// another entity (its name, enabled flag, mesh) or map (its switch, file or channel), the light's
+// mesh shown or hidden. Everything else (factors, transforms, the view) goes through update().
+bool needsRebuild(const scene::Scene& drawn, const scene::Scene& next);
+
 class Renderer {
  public:
   // Loads meshes and map images, uploads them, bakes the environment. InputError for a bad file;
@@ -80,13 +85,16 @@ class Renderer {
   double renderTimed();
 
   // Changes that need no reload (the benchmark's matrix): the frame size; every draw's roughness
-  // factor; the maps drawn, as bits of scene::MapKind over what each draw has; the camera.
+  // factor; the maps drawn, as bits of scene::MapKind over what each draw has; the camera. The
+  // override stays over the scene's values until it is set again (std::nullopt: none).
   void setFrameSize(int width, int height);
   void setMaterialOverride(std::optional<float> roughness, std::optional<int> maps);
-  // The viewer's cheap changes: the camera, the light (all but whether its mesh is drawn), the
-  // post-processing and the environment's intensity, taken from `s`; any other change of the
-  // scene needs a new Renderer.
-  void setView(const scene::Scene& s);
+  // The viewer's changes in place: when `s` differs from scene() only where needsRebuild allows,
+  // scene() becomes `s` (the frame size, the camera, the light, the post-processing, the
+  // environment's intensity, every entity's transform and material factors: uniforms, nothing
+  // uploaded, transparency decided again from the opacity) and true is returned; otherwise
+  // nothing changes and false says that `s` needs a new Renderer.
+  bool update(const scene::Scene& s);
   // The display image of the last frame (RGBA32F, GL orientation: row 0 at the bottom), for a
   // window to show; 0 before the first frame.
   unsigned displayTexture() const;

@@ -2,7 +2,8 @@
 // display number, runs the viewer for a number of frames or a commands file, and looks at its
 // screenshots: the panel and the scene, a scripted change (a --set and a click through Dear
 // ImGui's input) changing the frame where the sphere is and nowhere else, a saved scene that
-// `pbrcheck render` reproduces, the pixel check and a mutant; and the message without a display.
+// `pbrcheck render` reproduces, the pixel check and a mutant, material changes in place and a
+// map toggle rebuilding the renderer; and the message without a display.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -13,6 +14,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <thread>
 
@@ -249,6 +251,58 @@ TEST_F(ViewerTest, ValidatePassesAndCatchesAMutant) {
   const Image fail = read("fail.png");
   const int cx = kPanel + 160, cy = 90;
   EXPECT_GT(mean(fail, cx - 20, cy - 20, cx + 20, cy + 20, 0), 150.0);
+}
+
+// The counts of the `stats` lines in the viewer's output: {renderers built, changes in place}.
+std::vector<std::pair<long, long>> statsLines(const std::string& out) {
+  std::vector<std::pair<long, long>> lines;
+  const std::string key = "renderer builds: ";
+  for (auto at = out.find(key); at != std::string::npos; at = out.find(key, at + 1)) {
+    long builds = -1, updates = -1;
+    std::sscanf(out.c_str() + at, "renderer builds: %ld (last %*f ms), in place: %ld", &builds,
+                &updates);
+    lines.emplace_back(builds, updates);
+  }
+  return lines;
+}
+
+// A material slider's change (here its --set) goes to the renderer in place: no new Renderer
+// (and no bake), as the `stats` command counts them; the pixel check passes on the frame after
+// it; a map toggle builds a new Renderer.
+TEST_F(ViewerTest, MaterialChangesGoInPlaceAMapToggleRebuilds) {
+  write("commands.txt",
+        "frame 2\n"
+        "stats\n"
+        "set entities.sphere.material.roughness=0.9\n"
+        "frame 2\n"
+        "stats\n"
+        "set entities.sphere.material.opacity=0.5\n"
+        "set entities.sphere.material.metalness=0.3\n"
+        "set entities.sphere.transform.translation=[0.1, 0, 0]\n"
+        "validate\n"
+        "stats\n"
+        "click entities.sphere.material.maps.albedo\n"
+        "frame 1\n"
+        "stats\n"
+        "save saved.json\n");
+  const auto r = view("--commands commands.txt --width 320 --height 180 --bake-size 32");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto stats = statsLines(r.out);
+  ASSERT_EQ(stats.size(), 4u) << r.out;
+  EXPECT_EQ(stats[0].first, 1) << r.out;
+  EXPECT_EQ(stats[1].first, 1) << "the roughness rebuilt the renderer\n" << r.out;
+  EXPECT_GT(stats[1].second, stats[0].second) << r.out;
+  EXPECT_EQ(stats[2].first, 1) << "opacity, metalness or the transform rebuilt it\n" << r.out;
+  EXPECT_GT(stats[2].second, stats[1].second) << r.out;
+  EXPECT_EQ(stats[3].first, 2) << "the albedo map's toggle builds a new renderer\n" << r.out;
+  EXPECT_NE(r.out.find("validate: pass"), std::string::npos) << r.out;
+  const auto doc = nlohmann::json::parse(test::slurp(dir_ / "saved.json"));
+  for (const auto& e : doc["entities"])
+    if (e["name"] == "sphere") {
+      EXPECT_FLOAT_EQ(e["material"]["roughness"].get<float>(), 0.9f);
+      EXPECT_FLOAT_EQ(e["material"]["opacity"].get<float>(), 0.5f);
+      EXPECT_FALSE(e["material"]["maps"]["albedo"]["enabled"].get<bool>()) << "the click";
+    }
 }
 
 // Without a display: one line naming `pbrcheck render` as the headless way, exit code 2.

@@ -58,17 +58,6 @@ std::string noDisplayMessage() {
          "); for a headless frame use `pbrcheck render SCENE -o DIR`, or run under xvfb-run";
 }
 
-// The part of a scene that only a new Renderer can show (render::Renderer::setView takes the
-// rest: the camera, the light but its mesh, the post-processing, the environment's intensity).
-nlohmann::json structuralJson(const scene::Scene& s) {
-  nlohmann::json j = scene::toJson(s);
-  j.erase("camera");
-  j.erase("post");
-  j["light"] = {{"show_mesh", s.light.show_mesh}};
-  j["environment"].erase("intensity");
-  return j;
-}
-
 struct Command {
   std::string verb, argument;
   int line = 0;
@@ -79,7 +68,7 @@ std::vector<Command> readCommands(const fs::path& file) {
   if (!in) throw InputError(file.string() + ": cannot read the commands file");
   static const std::vector<std::string> verbs = {"set",        "frame",     "click", "drag",
                                                  "screenshot", "frame-png", "save",  "mutant",
-                                                 "validate",   "overlay"};
+                                                 "validate",   "overlay",   "stats"};
   std::vector<Command> commands;
   std::string text;
   for (int line = 1; std::getline(in, text); ++line) {
@@ -94,8 +83,8 @@ std::vector<Command> readCommands(const fs::path& file) {
     const std::string where = file.string() + ":" + std::to_string(line) + ": ";
     if (std::find(verbs.begin(), verbs.end(), c.verb) == verbs.end())
       throw InputError(where + "unknown command '" + c.verb + "' (set, frame, click, drag, " +
-                       "screenshot, frame-png, save, mutant, validate, overlay)");
-    if (c.verb != "validate" && c.argument.empty())
+                       "screenshot, frame-png, save, mutant, validate, overlay, stats)");
+    if (c.verb != "validate" && c.verb != "stats" && c.argument.empty())
       throw InputError(where + "'" + c.verb + "' needs an argument");
     if (c.verb == "frame") {
       char* end = nullptr;
@@ -192,6 +181,10 @@ std::vector<Preset> texturePresets() {
 
 constexpr int kPanelWidth = 380, kMinHeight = 720;  // README "Viewer"
 
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 class Viewer {
  public:
   Viewer(const ViewerOptions& o, scene::Scene s) : options_(o), scene_(std::move(s)) {
@@ -262,6 +255,9 @@ class Viewer {
   GLuint blit_fbo_ = 0, blit_texture_ = 0, query_ = 0, heat_texture_ = 0;
   double wall_ms_ = 0.0, gpu_ms_ = 0.0, loop_ms_ = 0.0;
   int64_t frames_ = 0;
+  // Renderers built (the first included) and changes applied in place, and the last one's time.
+  int64_t builds_ = 0, updates_ = 0;
+  double build_ms_ = 0.0, update_ms_ = 0.0;
 
   std::optional<check::FrameComparison> validation_;
   bool validation_stale_ = false, overlay_ = true;
@@ -317,22 +313,30 @@ void Viewer::rebuild() {
         const gpu::IncludeOptions over = check::mutantOverride(m);
         o.overrides.overrides.insert(over.overrides.begin(), over.overrides.end());
       }
+  const auto t0 = std::chrono::steady_clock::now();
   auto next = std::make_unique<render::Renderer>(scene_, o);
   renderer_.reset();
   renderer_ = std::move(next);
   renderer_mutant_ = mutant_;
+  ++builds_;
+  build_ms_ = msSince(t0);
 }
 
-// Brings the renderer to the model: the cheap changes in place, the others by a new Renderer.
-// A change that fails (a missing file, a mutant that does not compile) is undone and named.
+// Brings the renderer to the model: what render::Renderer::update takes (the view, every
+// entity's transform and material factors) in place, the rest (render::needsRebuild) by a new
+// Renderer. A change that fails (a missing file, a mutant that does not compile) is undone and
+// named.
 void Viewer::sync() {
-  const bool structural = !renderer_ || renderer_mutant_ != mutant_ ||
-                          structuralJson(scene_) != structuralJson(renderer_->scene());
-  const bool changed = structural || scene::toJson(scene_) != scene::toJson(renderer_->scene());
-  if (changed) validation_stale_ = true;
-  if (!structural) {
-    if (changed) renderer_->setView(scene_);
-    return;
+  const bool same_shaders = renderer_ && renderer_mutant_ == mutant_;
+  if (same_shaders && scene::toJson(scene_) == scene::toJson(renderer_->scene())) return;
+  validation_stale_ = true;
+  if (same_shaders) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (renderer_->update(scene_)) {
+      ++updates_;
+      update_ms_ = msSince(t0);
+      return;
+    }
   }
   // A new renderer bakes the environment again: while a slider is held, the frame waits for it.
   if (renderer_ && commands_file_.empty() && ImGui::GetCurrentContext() && ImGui::IsAnyItemActive())
@@ -480,6 +484,12 @@ bool Viewer::runCommands() {
       } else if (c.verb == "overlay") {
         overlay_ = c.argument == "on";
         dirty_ = true;
+      } else if (c.verb == "stats") {
+        sync();
+        if (!options_.quiet)
+          std::printf("renderer builds: %lld (last %.1f ms), in place: %lld (last %.3f ms)\n",
+                      static_cast<long long>(builds_), build_ms_, static_cast<long long>(updates_),
+                      update_ms_);
       }
     } catch (const gpu::GlFault&) {
       throw;
@@ -684,6 +694,8 @@ void Viewer::drawPanels() {
     ImGui::Text("GPU %.2f ms (GL_TIME_ELAPSED)", gpu_ms_);
     ImGui::Text("loop %.1f ms, %d x %d, %zu triangles", loop_ms_, scene_.width, scene_.height,
                 renderer_ ? renderer_->triangles() : size_t{0});
+    ImGui::Text("renderer: %lld built (last %.0f ms), %lld in place",
+                static_cast<long long>(builds_), build_ms_, static_cast<long long>(updates_));
   }
   ImGui::PopItemWidth();
   ImGui::End();

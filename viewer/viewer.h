@@ -19,6 +19,8 @@
 //   mutant ID|none     a frame mutant (render/mutants.json) in place of its shader file
 //   validate           the pixel check of the current frame (the heat map is shown over it)
 //   overlay on|off     the heat map over the frame, or the frame
+//   stats              prints "renderer builds: N (last T ms), in place: M (last T ms)": the
+//                      Renderers built so far and the changes applied to one in place
 #pragma once
 
 #include <optional>

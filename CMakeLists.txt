@@ -54,7 +54,7 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 set(PBRCHECK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers -Werror)
 
 # --- Version and commit, refreshed on every build -----------------------------------------
-set(PBRCHECK_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/reports/version.h)
+set(PBRCHECK_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/util/version.h)
 add_custom_target(pbrcheck_version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${PBRCHECK_VERSION_HEADER}
           -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
@@ -67,6 +67,10 @@ function(pbrcheck_library name)
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_compile_options(${name} PRIVATE ${PBRCHECK_WARNINGS})
 endfunction()
+
+# util/: provenance (version, commit, command line), the progress interface, a stopwatch.
+pbrcheck_library(pbrcheck_util util/provenance.cpp util/progress.cpp)
+add_dependencies(pbrcheck_util pbrcheck_version)
 
 # reference/: the double-precision twin of the GLSL, header templates over the scalar type.
 pbrcheck_library(pbrcheck_reference reference/brdf_model.cpp reference/cubemap.cpp
@@ -93,18 +97,19 @@ target_compile_definitions(pbrcheck_gpu PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_SOU
 # ibl/: the GPU bake of image-based lighting (its GLSL beside it), environments.
 pbrcheck_library(pbrcheck_ibl ibl/bake.cpp ibl/bake_output.cpp ibl/sample_sequence.cpp
                  ibl/environments.cpp)
-add_dependencies(pbrcheck_ibl pbrcheck_version)
-target_link_libraries(pbrcheck_ibl PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io)
+target_link_libraries(pbrcheck_ibl PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_util)
 
 # render/: whole frames of a scene through the lab's shaders (render/shaders/ over brdf/, ibl/).
 pbrcheck_library(pbrcheck_render render/renderer.cpp)
 target_link_libraries(pbrcheck_render PUBLIC pbrcheck_scene pbrcheck_ibl)
 
-# check/: sweeps, the GPU kernels' drivers, error statistics, mutants.
-pbrcheck_library(pbrcheck_check check/sweep.cpp check/term_stats.cpp check/brdf_check.cpp
-                 check/mutation.cpp check/ibl_check.cpp check/ibl_accuracy.cpp
-                 check/ibl_validation.cpp check/chi2.cpp check/frame_check.cpp
-                 check/frame_validation.cpp)
+# check/: the stage model and validate's stages: sweeps, the GPU kernels' drivers, error
+# statistics, accuracy measurements, mutants.
+pbrcheck_library(pbrcheck_check check/stage.cpp check/result.cpp check/mutant.cpp check/sweep.cpp
+                 check/term_stats.cpp check/brdf_terms.cpp check/brdf_check.cpp
+                 check/brdf_stage.cpp check/ibl_check.cpp check/ibl_accuracy.cpp
+                 check/dfg_oracles.cpp check/ibl_stage.cpp check/chi2.cpp check/frame_check.cpp
+                 check/frame_stage.cpp check/bake_stage.cpp check/validate.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
 target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_ibl
                       pbrcheck_render TBB::tbb)
@@ -114,18 +119,22 @@ target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrc
 pbrcheck_library(pbrcheck_benchcompare bench/compare.cpp)
 target_link_libraries(pbrcheck_benchcompare PUBLIC pbrcheck_io)
 
-# reports/: results as JSON and tables.
-pbrcheck_library(pbrcheck_reports reports/validate_report.cpp reports/ibl_report.cpp
-                 reports/frame_report.cpp reports/validate_output.cpp)
-add_dependencies(pbrcheck_reports pbrcheck_version)
+# reports/: the result schema (JSON written and read in one place), results on disk and on the
+# terminal.
+pbrcheck_library(pbrcheck_reports reports/term_stats_json.cpp reports/result_json.cpp
+                 reports/result_files.cpp reports/terminal.cpp reports/pixel_probe.cpp)
 target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
-# pbrcheck report: the HTML report of result sets (plots by reports/plots.py, matplotlib).
-pbrcheck_library(pbrcheck_htmlreport reports/html.cpp reports/report_inputs.cpp
-                 reports/html_report.cpp)
+# pbrcheck report: the HTML report of result sets, a page builder and one file per section (plots
+# by reports/plots.py, matplotlib).
+pbrcheck_library(pbrcheck_htmlreport reports/html.cpp reports/report_inputs.cpp reports/page.cpp reports/sections.cpp
+                 reports/section_summary.cpp reports/section_equivalence.cpp
+                 reports/section_ibl.cpp reports/section_mutants.cpp reports/section_frames.cpp
+                 reports/section_bench.cpp reports/section_reproduce.cpp reports/html_report.cpp)
 target_link_libraries(pbrcheck_htmlreport PUBLIC pbrcheck_reports pbrcheck_benchcompare)
 
 # cli/: the pbrcheck command, and its progress bar (a library of its own for the tests).
 pbrcheck_library(pbrcheck_progress cli/progress.cpp)
+target_link_libraries(pbrcheck_progress PUBLIC pbrcheck_util)
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
                cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp
                cli/bench_command.cpp cli/report_command.cpp)

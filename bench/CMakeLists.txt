@@ -10,7 +10,7 @@ target_link_libraries(bench_ibl PRIVATE pbrcheck_ibl benchmark::benchmark TBB::t
 # The frame-cost matrix (bench/frame_benchmarks.cpp, shared with `pbrcheck bench`).
 add_library(pbrcheck_framebench STATIC frame_benchmarks.cpp)
 target_compile_options(pbrcheck_framebench PRIVATE ${PBRCHECK_WARNINGS})
-target_link_libraries(pbrcheck_framebench PUBLIC pbrcheck_render pbrcheck_benchcompare pbrcheck_reports
+target_link_libraries(pbrcheck_framebench PUBLIC pbrcheck_render pbrcheck_benchcompare pbrcheck_util
                       benchmark::benchmark)
 
 add_executable(bench_frame bench_frame.cpp)

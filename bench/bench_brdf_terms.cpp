@@ -4,7 +4,8 @@
 //                        on every core (oneTBB)
 //   Gpu/dispatch         the kernel alone: every term of every sample, glFinish, no transfer
 //   Gpu/roundtrip        upload + dispatch + readback of the results (what `validate` pays)
-// Counters: samples_per_second (one configuration) and terms_per_second (the 10 term rows).
+// Counters: samples_per_second (one configuration) and terms_per_second (every row of
+// check/brdf_terms.h the shipped shader defines).
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
@@ -19,8 +20,12 @@
 namespace pbrcheck {
 namespace {
 
-constexpr int kTermRows =
-    10;  // vectors, material, D, G, F, specular, diffuse, light, direct, radiance
+// The rows of the shipped shader (check/brdf_terms.h).
+int termRows() {
+  static const int rows =
+      static_cast<int>(check::BrdfKernel(check::shippedBrdf()).layout().terms.size());
+  return rows;
+}
 
 std::unique_ptr<gpu::Context> g_context;
 
@@ -47,23 +52,13 @@ struct DoubleInputs {
 const DoubleInputs& doubleInputs(int64_t n) {
   static DoubleInputs in;
   if (!in.N.empty()) return in;
-  auto v = [](const glm::vec4& x) { return ref::Vec3<double>{x.x, x.y, x.z}; };
   for (const auto& s : samples(n)) {
-    in.N.push_back(v(s.N));
-    in.V.push_back(v(s.V));
-    in.L.push_back(v(s.L));
-    in.P.push_back(v(s.P));
-    ref::MatProps<double> m;
-    m.roughness = s.color_roughness.w;
-    m.metalness = s.material.x;
-    m.color = v(s.color_roughness);
-    in.mat.push_back(m);
-    ref::PointLight<double> l;
-    l.position = v(s.light_position_range);
-    l.range = s.light_position_range.w;
-    l.color = v(s.light_color_intensity);
-    l.intensity = s.light_color_intensity.w;
-    in.light.push_back(l);
+    in.N.push_back(check::vec3Of<double>(s.N));
+    in.V.push_back(check::vec3Of<double>(s.V));
+    in.L.push_back(check::vec3Of<double>(s.L));
+    in.P.push_back(check::vec3Of<double>(s.P));
+    in.mat.push_back(check::materialOf<double>(s));
+    in.light.push_back(check::lightOf<double>(s));
   }
   return in;
 }
@@ -119,11 +114,11 @@ void BM_ReferenceBounded(benchmark::State& state) {
   check::BrdfKernel kernel(check::shippedBrdf());
   const auto gpu = kernel.run(s);
   for (auto _ : state) {
-    check::BrdfComparer comparer({});
+    check::BrdfComparer comparer(kernel.layout(), {});
     comparer.add(0, s, gpu);
     benchmark::DoNotOptimize(comparer.finish());
   }
-  setCounters(state, kBatch, kTermRows);
+  setCounters(state, kBatch, termRows());
 }
 BENCHMARK(BM_ReferenceBounded)
     ->Name("Reference/bounded/all-terms")
@@ -136,7 +131,7 @@ void BM_GpuDispatch(benchmark::State& state) {
   check::BrdfKernel kernel(check::shippedBrdf());
   kernel.run(s);  // uploads, and compiles the shader on first use
   const auto in = gpu::StorageBuffer::from(std::span<const check::BrdfSample>(s));
-  gpu::StorageBuffer out(s.size() * sizeof(check::BrdfGpuResult));
+  gpu::StorageBuffer out(s.size() * sizeof(glm::vec4) * static_cast<size_t>(kernel.layout().slots));
   in.bindBase(0);
   out.bindBase(1);
   glUseProgram(kernel.program().id());
@@ -146,7 +141,7 @@ void BM_GpuDispatch(benchmark::State& state) {
     glDispatchCompute(groups, 1, 1);
     glFinish();
   }
-  setCounters(state, n, kTermRows);
+  setCounters(state, n, termRows());
 }
 BENCHMARK(BM_GpuDispatch)
     ->Name("Gpu/dispatch")
@@ -161,7 +156,7 @@ void BM_GpuRoundtrip(benchmark::State& state) {
   check::BrdfKernel kernel(check::shippedBrdf());
   kernel.run(s);
   for (auto _ : state) benchmark::DoNotOptimize(kernel.run(s).data());
-  setCounters(state, n, kTermRows);
+  setCounters(state, n, termRows());
 }
 BENCHMARK(BM_GpuRoundtrip)
     ->Name("Gpu/roundtrip")

@@ -14,8 +14,8 @@
 #include "gpu/shader_library.h"
 #include "io/error.h"
 #include "render/renderer.h"
-#include "reports/validate_report.h"
 #include "scene/scene.h"
+#include "util/provenance.h"
 
 namespace pbrcheck::bench {
 namespace {
@@ -153,6 +153,11 @@ void addFrameBenchContext(const gpu::GpuInfo& gpu, const FrameBenchOptions& o) {
   benchmark::AddCustomContext("gl_renderer", gpu.renderer);
   benchmark::AddCustomContext("gl_version", gpu.version);
   benchmark::AddCustomContext("egl_platform", gpu.platform);
+  benchmark::AddCustomContext("gl_vendor", gpu.vendor);
+  benchmark::AddCustomContext("egl_driver", gpu.driver);
+  benchmark::AddCustomContext("pbrcheck", util::versionString());
+  if (!util::invocation().machine.empty())
+    benchmark::AddCustomContext("machine", util::invocation().machine);
   const char* threads = std::getenv("LP_NUM_THREADS");
   // llvmpipe rasterises on LP_NUM_THREADS threads, by default one per core.
   benchmark::AddCustomContext(
@@ -160,8 +165,8 @@ void addFrameBenchContext(const gpu::GpuInfo& gpu, const FrameBenchOptions& o) {
                                 : "unset (llvmpipe uses one thread per core: " +
                                       std::to_string(std::thread::hardware_concurrency()) + ")");
   benchmark::AddCustomContext("bake_size", std::to_string(o.bake_size));
-  if (!reports::commandLine().empty())
-    benchmark::AddCustomContext("command", reports::commandLine());
+  if (!util::invocation().command.empty())
+    benchmark::AddCustomContext("command", util::invocation().command);
   benchmark::AddCustomContext("time", "wall time of one frame after glFinish (manual time)");
 }
 

@@ -101,6 +101,15 @@ vec3 F_Schlick(float LoH, vec3 f0) {
   return f0 + (vec3(1.0) - f0) * p;
 }
 
+// Schlick with a reflectance f90 at grazing angles (Filament's F_Schlick(f0, f90, VoH)):
+// f0 + (f90 - f0) (1 - LoH)^5, the fifth power by products.
+vec3 F_Schlick(float LoH, vec3 f0, float f90) {
+  float x = 1.0 - LoH;
+  float x2 = x * x;
+  float p5 = x2 * x2 * x;
+  return f0 + (vec3(f90) - f0) * p5;
+}
+
 // Cook-Torrance specular F G D / (4 NoL NoV) (Walter et al. 2007 eq. 20).
 vec3 specularBRDF(SceneVectors sv, MatProps mat) {
   vec3 f0 = computeF0(mat);

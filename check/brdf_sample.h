@@ -1,9 +1,12 @@
-// One configuration of the BRDF cross-check as the GPU kernel reads it, and what it writes back.
-// std430 layouts of check/kernels/brdf_terms.comp; every member a vec4 so that C++ and GLSL agree
-// without padding rules.
+// One configuration of the BRDF cross-check as the GPU kernels read it (std430; every member a
+// vec4 so that C++ and GLSL agree without padding rules; GLSL: check/kernels/sample.glsl), and
+// its unpacking into the reference's types: the one place the C++ side reads a sample.
 #pragma once
 
 #include <glm/vec4.hpp>
+
+#include "reference/material.h"
+#include "reference/point_light.h"
 
 namespace pbrcheck::check {
 
@@ -19,21 +22,34 @@ struct BrdfSample {
 };
 static_assert(sizeof(BrdfSample) == 8 * 16);
 
-struct BrdfGpuResult {
-  glm::vec4 dots;           // NoL, NoV, NoH, LoH from computeSceneVectors(N, V, L)
-  glm::vec4 H;              // xyz
-  glm::vec4 R;              // xyz
-  glm::vec4 f0;             // rgb computeF0
-  glm::vec4 diffuse_color;  // rgb computeDiffuseColor
-  glm::vec4 D_G;            // x D_GGX(NoH, roughness), y G_Smith(NoV, NoL, roughness)
-  glm::vec4 F;              // rgb F_Schlick(LoH, f0)
-  glm::vec4 specular;       // rgb specularBRDF(sv, mat)
-  glm::vec4 diffuse;        // rgb diffuseBRDF(sv, mat)
-  glm::vec4 light;          // x distance |light - P|, y pointLightAttenuation(distance, range)
-  glm::vec4 light_in;       // rgb color * (intensity * attenuation)
-  glm::vec4 direct;         // rgb computeDirect(sv, mat, light_in)
-  glm::vec4 radiance;       // rgb shadePointLight(P, N, V, mat, light)
-};
-static_assert(sizeof(BrdfGpuResult) == 13 * 16);
+// xyz of a float vector, exact (an input's only error is its own rounding, already done).
+template <class T>
+ref::Vec3<T> vec3Of(const glm::vec4& v) {
+  return ref::fromFloat<T>(glm::vec3(v));
+}
+
+// sampleMaterial of check/kernels/sample.glsl.
+template <class T>
+ref::MatProps<T> materialOf(const BrdfSample& s) {
+  ref::MatProps<T> m;
+  m.metalness = T(double(s.material.x));
+  m.ambient_occlusion = T(double(s.material.y));
+  m.opacity = T(double(s.material.z));
+  m.roughness = T(double(s.color_roughness.w));
+  m.emissive = ref::splat(T(0.0));
+  m.color = vec3Of<T>(s.color_roughness);
+  return m;
+}
+
+// sampleLight of check/kernels/sample.glsl.
+template <class T>
+ref::PointLight<T> lightOf(const BrdfSample& s) {
+  ref::PointLight<T> l;
+  l.position = vec3Of<T>(s.light_position_range);
+  l.range = T(double(s.light_position_range.w));
+  l.color = vec3Of<T>(s.light_color_intensity);
+  l.intensity = T(double(s.light_color_intensity.w));
+  return l;
+}
 
 }  // namespace pbrcheck::check

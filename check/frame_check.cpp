@@ -16,18 +16,19 @@ namespace {
 using G = ref::GlslFloat;
 using ref::Vec3;
 
-enum Row { kPosition, kMaterial, kNormal, kDirect, kIbl, kColor, kSkybox, kDisplay, kRows };
+enum RowIndex { kPosition, kMaterial, kNormal, kDirect, kIbl, kColor, kSkybox, kDisplay, kRows };
 
 std::vector<TermAccumulator> makeRows() {
-  return {TermAccumulator("position", {"x", "y", "z"}),
-          TermAccumulator("material", {"color.r", "color.g", "color.b", "roughness", "metalness",
-                                       "ao", "opacity", "emissive.r", "emissive.g", "emissive.b"}),
-          TermAccumulator("normal", {"x", "y", "z"}),
-          TermAccumulator("direct", {"r", "g", "b"}),
-          TermAccumulator("ibl", {"r", "g", "b"}),
-          TermAccumulator("color", {"r", "g", "b", "alpha"}),
-          TermAccumulator("skybox", {"direction.x", "direction.y", "direction.z", "r", "g", "b"}),
-          TermAccumulator("display", {"r", "g", "b"})};
+  return {
+      TermAccumulator("position", {"x", "y", "z"}),
+      TermAccumulator("setupMaterial", {"color.r", "color.g", "color.b", "roughness", "metalness",
+                                        "ao", "opacity", "emissive.r", "emissive.g", "emissive.b"}),
+      TermAccumulator("perturbNormal", {"x", "y", "z"}),
+      TermAccumulator("shadePointLight", {"r", "g", "b"}),
+      TermAccumulator("computeIBL", {"r", "g", "b"}),
+      TermAccumulator("combineLighting", {"r", "g", "b", "alpha"}),
+      TermAccumulator("skybox", {"direction.x", "direction.y", "direction.z", "r", "g", "b"}),
+      TermAccumulator("displayColor", {"r", "g", "b"})};
 }
 
 Vec3<G> v3(const glm::vec4& v) { return ref::fromFloat<G>(glm::vec3(v)); }
@@ -79,7 +80,7 @@ bool FrameComparison::pass() const {
   return true;
 }
 
-const FrameRow* FrameComparison::find(const std::string& term) const {
+const Row* FrameComparison::find(const std::string& term) const {
   for (const auto& r : rows)
     if (r.stats.term == term) return &r;
   return nullptr;
@@ -116,10 +117,10 @@ FrameComparison checkFrame(const render::Frame& f, const render::Renderer& rende
   accumulateInOrder(rows, out.pixels, 1024, [&](int64_t i, std::vector<TermAccumulator>& acc) {
     const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
     double worst = 0.0;
-    auto add = [&](Row row, int c, float gpu, G ref) {
+    auto add = [&](RowIndex row, int c, float gpu, G ref) {
       worst = std::max(worst, acc[row].add(i, c, gpu, ref));
     };
-    auto addVec = [&](Row row, int first, const glm::vec4& gpu, const Vec3<G>& ref) {
+    auto addVec = [&](RowIndex row, int first, const glm::vec4& gpu, const Vec3<G>& ref) {
       for (int c = 0; c < 3; ++c) add(row, first + c, gpu[c], ref[c]);
     };
     const auto& rec = f.records[static_cast<size_t>(i)];
@@ -228,17 +229,16 @@ FrameComparison checkFrame(const render::Frame& f, const render::Renderer& rende
     out.error.pixels[static_cast<size_t>(i)] = static_cast<float>(std::min(worst, 1e30));
   });
   for (const auto& a : rows) {
-    FrameRow r{a.finish(), ""};
-    if (r.stats.worst.sample >= 0) {
-      const int64_t k = r.stats.worst.sample;
+    Row r = makeRow(a, "", [&](int64_t k) {
       const auto& rec = f.records[static_cast<size_t>(k)];
       char buf[96];
       std::snprintf(buf, sizeof buf, "pixel (%lld, %lld)", static_cast<long long>(k % w),
                     static_cast<long long>(k / w));
-      r.worst_where = buf;
+      std::string where = buf;
       if (rec.position.w > 0.0f)
-        r.worst_where += ", " + draws.at(static_cast<size_t>(rec.position.w) - 1).entity;
-    }
+        where += ", " + draws.at(static_cast<size_t>(rec.position.w) - 1).entity;
+      return where;
+    });
     if (r.stats.values > 0) out.rows.push_back(std::move(r));
   }
   for (const auto& rec : f.records) out.background += rec.position.w == 0.0f ? 1 : 0;

@@ -2,16 +2,18 @@
 // by the reference from the inputs the GPU used, stage by stage, each on the GPU's own values
 // from the stage before: an equivalence check with the same fp32 bounds as the BRDF terms.
 //
-// Rows: position (the shading position against the one the depth buffer gives at the pixel's
-// centre: geometry, displacement included), material (setupMaterial from the map texels),
-// normal (perturbNormal), direct (shadePointLight), ibl (computeIBL, exact IBL filtering),
-// color (direct + ibl + emissive, and alpha = opacity), skybox (the background), display
-// (exposure, tone mapping, gamma of the linear frame).
+// Rows, named by the twin function where there is one: position (the shading position against
+// the one the depth buffer gives at the pixel's centre: geometry, displacement included),
+// setupMaterial (from the map texels), perturbNormal, shadePointLight (the direct light),
+// computeIBL (exact IBL filtering), combineLighting (direct + ibl + emissive, and alpha =
+// opacity), skybox (skybox.frag: the ray and the background's radiance), displayColor (exposure,
+// tone mapping, gamma of the linear frame). A row's place is "pixel (x, y), ENTITY".
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "check/stage.h"
 #include "check/term_stats.h"
 #include "io/image_io.h"
 #include "reference/brdf_model.h"
@@ -19,13 +21,8 @@
 
 namespace pbrcheck::check {
 
-struct FrameRow {
-  TermStats stats;
-  std::string worst_where;  // "pixel (x, y), sphere"
-};
-
 struct FrameComparison {
-  std::vector<FrameRow> rows;
+  std::vector<Row> rows;
   int64_t pixels = 0, background = 0;
   // Per pixel, the largest |gpu - ref| / tolerance over every row (1 channel): below 1 passes.
   Image error;
@@ -35,7 +32,7 @@ struct FrameComparison {
   // reference's skybox, then the reference's tone mapping and gamma.
   Image reference;
   bool pass() const;
-  const FrameRow* find(const std::string& term) const;
+  const Row* find(const std::string& term) const;
 };
 
 FrameComparison checkFrame(const render::Frame& frame, const render::Renderer& renderer,

@@ -15,8 +15,6 @@
 namespace pbrcheck::check {
 namespace {
 
-using nlohmann::json;
-
 constexpr const char* kFaceNames[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
 
 double luminance(const glm::dvec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
@@ -117,16 +115,6 @@ Image halve(const Image& img) {
 
 ref::EquirectPixels pixelsOf(const Image& img) {
   return ref::equirectPixels(img.width, img.height, img.pixels);
-}
-
-json toJson(const ErrorSummary& s) {
-  return json{{"max", s.max},
-              {"rms", s.rms},
-              {"mean", s.mean},
-              {"count", s.count},
-              {"worst", s.worst_where},
-              {"worst_value", s.worst_value},
-              {"worst_truth", s.worst_truth}};
 }
 
 }  // namespace
@@ -259,7 +247,9 @@ AccuracyThresholds loadAccuracyThresholds() {
   const JsonReader r(j, path.string());
   r.requireObject({"about", "dfg_max_abs", "prefiltered_rms_rel", "irradiance_rms_rel",
                    "irradiance_max_rel", "split_sum_max_rel", "furnace_compensated_max_dev",
-                   "furnace_single_max_abs"});
+                   "furnace_single_max_abs", "dfg_oracle_max_sum", "dfg_oracle_max_negative",
+                   "dfg_oracle_smooth_sum_dev", "dfg_oracle_smooth_schlick_dev",
+                   "dfg_oracle_karis_mean", "dfg_oracle_karis_max"});
   AccuracyThresholds t;
   t.dfg_max_abs = r["dfg_max_abs"].number(0.0, 1.0);
   t.prefiltered_rms_rel = r["prefiltered_rms_rel"].number(0.0, 10.0);
@@ -268,43 +258,14 @@ AccuracyThresholds loadAccuracyThresholds() {
   t.split_sum_max_rel = r["split_sum_max_rel"].number(0.0, 10.0);
   t.furnace_compensated_max_dev = r["furnace_compensated_max_dev"].number(0.0, 1.0);
   t.furnace_single_max_abs = r["furnace_single_max_abs"].number(0.0, 1.0);
+  auto& o = t.dfg_oracles;
+  o.max_sum = r["dfg_oracle_max_sum"].number(0.0, 2.0);
+  o.max_negative = r["dfg_oracle_max_negative"].number(0.0, 1.0);
+  o.smooth_sum_dev = r["dfg_oracle_smooth_sum_dev"].number(0.0, 1.0);
+  o.smooth_schlick_dev = r["dfg_oracle_smooth_schlick_dev"].number(0.0, 1.0);
+  o.karis_mean = r["dfg_oracle_karis_mean"].number(0.0, 1.0);
+  o.karis_max = r["dfg_oracle_karis_max"].number(0.0, 1.0);
   return t;
-}
-
-json toJson(const BakeAccuracy& a) {
-  json levels = json::array();
-  for (const auto& l : a.prefiltered)
-    levels.push_back(
-        {{"level", l.level}, {"roughness", l.roughness}, {"relative_error", toJson(l.relative)}});
-  return json{{"environment", a.environment},
-              {"dfg_absolute_error", toJson(a.dfg)},
-              {"prefiltered", levels},
-              {"irradiance_relative_error", toJson(a.irradiance)},
-              {"irradiance_sh3_relative_error", toJson(a.irradiance_sh)}};
-}
-
-json toJson(const std::vector<SplitSumEntry>& s) {
-  json a = json::array();
-  for (const auto& e : s)
-    a.push_back({{"environment", e.environment},
-                 {"normal", e.normal},
-                 {"roughness", e.roughness},
-                 {"NoV", e.NoV},
-                 {"truth", e.truth},
-                 {"split_sum", e.split},
-                 {"relative_error", e.relative_error}});
-  return a;
-}
-
-json toJson(const std::vector<FurnaceEntry>& f) {
-  json a = json::array();
-  for (const auto& e : f)
-    a.push_back({{"roughness", e.roughness},
-                 {"NoV", e.NoV},
-                 {"albedo", e.albedo},
-                 {"gpu_single_scatter", e.gpu_single},
-                 {"gpu_compensated", e.gpu_compensated}});
-  return a;
 }
 
 }  // namespace pbrcheck::check

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "check/dfg_oracles.h"
 #include "ibl/bake.h"
 #include "io/image_io.h"
 #include "reference/brdf_model.h"
@@ -78,11 +79,8 @@ struct AccuracyThresholds {
   double split_sum_max_rel = 0.0;
   double furnace_compensated_max_dev = 0.0;
   double furnace_single_max_abs = 0.0;  // GPU against the quadrature albedo
+  DfgOracleThresholds dfg_oracles;
 };
 AccuracyThresholds loadAccuracyThresholds();
-
-nlohmann::json toJson(const BakeAccuracy& a);
-nlohmann::json toJson(const std::vector<SplitSumEntry>& s);
-nlohmann::json toJson(const std::vector<FurnaceEntry>& f);
 
 }  // namespace pbrcheck::check

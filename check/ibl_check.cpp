@@ -2,6 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include <functional>
+
 #include <cstdio>
 
 #include "gpu/buffer.h"
@@ -35,20 +37,12 @@ std::string describeTexelKey(int64_t key) {
   return buf;
 }
 
-// Runs add(k, acc) for k in [0, count) in parallel chunks, merged in order: deterministic.
+// A row of `count` values added by add(k, acc) in parallel chunks, merged in order.
 template <class F>
 TermAccumulator accumulate(const std::string& term, const std::vector<std::string>& components,
                            int64_t count, F&& add) {
-  constexpr int64_t kChunk = 64;
-  const int64_t chunks = (count + kChunk - 1) / kChunk;
-  std::vector<TermAccumulator> parts(static_cast<size_t>(chunks),
-                                     TermAccumulator(term, components));
-  tbb::parallel_for(int64_t{0}, chunks, [&](int64_t c) {
-    for (int64_t k = c * kChunk; k < std::min(count, (c + 1) * kChunk); ++k)
-      add(k, parts[static_cast<size_t>(c)]);
-  });
   TermAccumulator total(term, components);
-  for (const auto& p : parts) total.merge(p);
+  accumulateInOrder(total, count, 64, add);
   return total;
 }
 
@@ -104,12 +98,6 @@ void addRgb(TermAccumulator& acc, int64_t key, const glm::vec4& gpu, const Vec3<
 
 const std::vector<std::string> kRgb = {"r", "g", "b"};
 
-IblRow finish(const TermAccumulator& acc, const std::function<std::string(int64_t)>& where) {
-  IblRow row{acc.finish(), ""};
-  if (row.stats.worst.sample >= 0) row.worst_where = where(row.stats.worst.sample);
-  return row;
-}
-
 // Interior texels of one level, as (face, i, j) from a flat index.
 struct LevelTexel {
   int face, i, j;
@@ -129,146 +117,146 @@ void addBorders(TermAccumulator& total, const ref::EnvTexels& env, const ref::Py
   for (int level = 0; level < p.levels; ++level) {
     const int n = p.levelSize(level);
     const int padded = n + 2;
-    total.merge(accumulate(total.finish().term, kRgb, int64_t{6} * padded * padded,
-                           [&](int64_t k, TermAccumulator& acc) {
-                             const int face = static_cast<int>(k / (padded * padded));
-                             const int i = static_cast<int>(k % padded) - 1;
-                             const int j = static_cast<int>((k / padded) % padded) - 1;
-                             const bool out_i = i < 0 || i >= n, out_j = j < 0 || j >= n;
-                             if (!out_i && !out_j) return;
-                             Vec3<G> expected;
-                             if (out_i && out_j) {
-                               ref::FaceTexel src[3];
-                               ref::cubeCornerSources(face, i, j, n, src);
-                               Vec3<G> sum = splat(G(0.0));
-                               for (const auto& s : src)
-                                 sum = sum + ref::texel3<G>(env, p.index(level, s.face, s.i, s.j));
-                               expected = sum / G(3.0);
-                             } else {
-                               const auto s = ref::cubeBorderSource(face, i, j, n);
-                               expected = ref::texel3<G>(env, p.index(level, s.face, s.i, s.j));
-                             }
-                             addRgb(acc, texelKey(level, face, i, j),
-                                    env[static_cast<size_t>(p.index(level, face, i, j))], expected);
-                           }));
+    accumulateInOrder(total, int64_t{6} * padded * padded, 64,
+                      [&](int64_t k, TermAccumulator& acc) {
+                        const int face = static_cast<int>(k / (padded * padded));
+                        const int i = static_cast<int>(k % padded) - 1;
+                        const int j = static_cast<int>((k / padded) % padded) - 1;
+                        const bool out_i = i < 0 || i >= n, out_j = j < 0 || j >= n;
+                        if (!out_i && !out_j) return;
+                        Vec3<G> expected;
+                        if (out_i && out_j) {
+                          ref::FaceTexel src[3];
+                          ref::cubeCornerSources(face, i, j, n, src);
+                          Vec3<G> sum = splat(G(0.0));
+                          for (const auto& s : src)
+                            sum = sum + ref::texel3<G>(env, p.index(level, s.face, s.i, s.j));
+                          expected = sum / G(3.0);
+                        } else {
+                          const auto s = ref::cubeBorderSource(face, i, j, n);
+                          expected = ref::texel3<G>(env, p.index(level, s.face, s.i, s.j));
+                        }
+                        addRgb(acc, texelKey(level, face, i, j),
+                               env[static_cast<size_t>(p.index(level, face, i, j))], expected);
+                      });
   }
 }
 
-}  // namespace
+// What every row of a bake reads.
+struct BakeRows {
+  const ibl::BakeResult& b;
+  const ref::BrdfModel& model;
+  IblReferenceCache* cache;
+  const std::string& group;
 
-bool IblComparison::pass() const {
-  for (const auto& r : rows)
-    if (!r.stats.pass()) return false;
-  return true;
+  Row row(const TermAccumulator& acc) const { return makeRow(acc, group, describeTexelKey); }
+  int64_t sourceTexels() const { return b.layout.source.texelCount(); }
+};
+
+// Equirect to cube: level 0 of the source pyramid.
+Row cubeRow(const BakeRows& c) {
+  const auto& env = c.b.env;
+  const auto& L = c.b.layout;
+  const int n = c.b.params.size;
+  const int64_t count = int64_t{6} * n * n;
+  const auto refs = referenceValues(
+      c.cache,
+      InputHash()
+          .add(env, L.equirect.offset, int64_t{L.equirect.width} * L.equirect.height)
+          .value(n)
+          .key("cube"),
+      count, 3, [&](int64_t k, G* r) {
+        const auto t = levelTexel(k, n);
+        store(r, ref::equirectToCubeTexel<G>(env, L.equirect, t.face, t.i, t.j, n));
+      });
+  return c.row(accumulate("equirectToCubeTexel", kRgb, count, [&](int64_t k, TermAccumulator& acc) {
+    const auto t = levelTexel(k, n);
+    addRgb(acc, texelKey(0, t.face, t.i, t.j),
+           env[static_cast<size_t>(L.source.index(0, t.face, t.i, t.j))],
+           &refs[static_cast<size_t>(3 * k)]);
+  }));
 }
 
-const IblRow* IblComparison::find(const std::string& term) const {
-  for (const auto& r : rows)
-    if (r.stats.term == term) return &r;
-  return nullptr;
-}
-
-IblComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model,
-                          IblReferenceCache* cache) {
-  const ref::EnvTexels& env = b.env;
-  const ibl::BakeLayout& L = b.layout;
-  const ibl::BakeParams& P = b.params;
-  const int64_t source_texels = L.source.texelCount();
-  IblComparison out;
-
-  {  // Equirect to cube: level 0 of the source pyramid.
-    const int n = P.size;
+// Downsampling: every level of the source from the GPU's level above.
+Row downsampleRow(const BakeRows& c) {
+  const auto& env = c.b.env;
+  const auto& L = c.b.layout;
+  TermAccumulator total("downsampleTexel", kRgb);
+  for (int level = 1; level < L.source.levels; ++level) {
+    const int n = L.source.levelSize(level);
     const int64_t count = int64_t{6} * n * n;
+    const int64_t above = L.source.levelOffset(level - 1);
     const auto refs = referenceValues(
-        cache,
+        c.cache,
         InputHash()
-            .add(env, L.equirect.offset, int64_t{L.equirect.width} * L.equirect.height)
-            .value(n)
-            .key("cube"),
+            .add(env, above, L.source.levelOffset(level) - above)
+            .value(level)
+            .key("downsample"),
         count, 3, [&](int64_t k, G* r) {
           const auto t = levelTexel(k, n);
-          store(r, ref::equirectToCubeTexel<G>(env, L.equirect, t.face, t.i, t.j, n));
+          store(r, ref::downsampleTexel<G>(env, L.source, level - 1, t.face, t.i, t.j,
+                                           L.solid_angles[static_cast<size_t>(level - 1)]));
         });
-    out.rows.push_back(
-        finish(accumulate("cube", kRgb, count,
-                          [&](int64_t k, TermAccumulator& acc) {
-                            const auto t = levelTexel(k, n);
-                            addRgb(acc, texelKey(0, t.face, t.i, t.j),
-                                   env[static_cast<size_t>(L.source.index(0, t.face, t.i, t.j))],
-                                   &refs[static_cast<size_t>(3 * k)]);
-                          }),
-               describeTexelKey));
+    accumulateInOrder(total, count, 64, [&](int64_t k, TermAccumulator& acc) {
+      const auto t = levelTexel(k, n);
+      addRgb(acc, texelKey(level, t.face, t.i, t.j),
+             env[static_cast<size_t>(L.source.index(level, t.face, t.i, t.j))],
+             &refs[static_cast<size_t>(3 * k)]);
+    });
   }
-  {  // Downsampling: every level of the source from the GPU's level above.
-    TermAccumulator total("downsample", kRgb);
-    for (int level = 1; level < L.source.levels; ++level) {
-      const int n = L.source.levelSize(level);
-      const int64_t count = int64_t{6} * n * n;
-      const int64_t above = L.source.levelOffset(level - 1);
-      const auto refs = referenceValues(
-          cache,
-          InputHash()
-              .add(env, above, L.source.levelOffset(level) - above)
-              .value(level)
-              .key("downsample"),
-          count, 3, [&](int64_t k, G* r) {
-            const auto t = levelTexel(k, n);
-            store(r, ref::downsampleTexel<G>(env, L.source, level - 1, t.face, t.i, t.j,
-                                             L.solid_angles[static_cast<size_t>(level - 1)]));
-          });
-      total.merge(accumulate("downsample", kRgb, count, [&](int64_t k, TermAccumulator& acc) {
-        const auto t = levelTexel(k, n);
-        addRgb(acc, texelKey(level, t.face, t.i, t.j),
-               env[static_cast<size_t>(L.source.index(level, t.face, t.i, t.j))],
-               &refs[static_cast<size_t>(3 * k)]);
-      }));
-    }
-    out.rows.push_back(finish(total, describeTexelKey));
+  return c.row(total);
+}
+
+// Borders of every pyramid.
+Row bordersRow(const BakeRows& c) {
+  TermAccumulator total("cubeBorderSource", kRgb);
+  addBorders(total, c.b.env, c.b.layout.source);
+  addBorders(total, c.b.env, c.b.layout.prefiltered);
+  addBorders(total, c.b.env, c.b.layout.irradiance);
+  return c.row(total);
+}
+
+// Prefilter sample tables, before compaction.
+Row tablesRow(const BakeRows& c) {
+  const auto& P = c.b.params;
+  const std::vector<std::string> comps = {"L.x", "L.y", "L.z", "lod"};
+  TermAccumulator total("prefilterSample", comps);
+  for (int level = 1; level < P.levels; ++level) {
+    const G roughness(double(static_cast<float>(P.levelRoughness(level))));
+    const auto refs =
+        referenceValues(c.cache,
+                        InputHash()
+                            .add(c.b.sequence.data(), c.b.sequence.size())
+                            .value(level)
+                            .value(P.levels)
+                            .value(P.size)
+                            .value(P.fis_k)
+                            .value(static_cast<int>(P.lod_mapping))
+                            .key("table"),
+                        P.samples, 4, [&](int64_t i, G* r) {
+                          const auto s = ref::prefilterSample(
+                              ref::sequenceSample<G>(c.b.sequence[static_cast<size_t>(i)]),
+                              roughness, G(double(P.samples)), G(double(P.size)),
+                              G(double(static_cast<float>(P.fis_k))), c.model);
+                          for (int k = 0; k < 4; ++k) r[k] = s[k];
+                        });
+    accumulateInOrder(total, P.samples, 64, [&](int64_t i, TermAccumulator& acc) {
+      const glm::vec4& g = c.b.raw_tables[static_cast<size_t>(level * P.samples + i)];
+      const int64_t key = int64_t{level} << 32 | i;
+      for (int k = 0; k < 4; ++k) acc.add(key, k, g[k], refs[static_cast<size_t>(4 * i + k)]);
+    });
   }
-  {  // Borders of every pyramid.
-    TermAccumulator total("borders", kRgb);
-    addBorders(total, env, L.source);
-    addBorders(total, env, L.prefiltered);
-    addBorders(total, env, L.irradiance);
-    out.rows.push_back(finish(total, describeTexelKey));
-  }
-  {  // Prefilter sample tables, before compaction.
-    const std::vector<std::string> comps = {"L.x", "L.y", "L.z", "lod"};
-    TermAccumulator total("prefilter-table", comps);
-    for (int level = 1; level < P.levels; ++level) {
-      const G roughness(double(static_cast<float>(P.levelRoughness(level))));
-      const auto refs =
-          referenceValues(cache,
-                          InputHash()
-                              .add(b.sequence.data(), b.sequence.size())
-                              .value(level)
-                              .value(P.levels)
-                              .value(P.size)
-                              .value(P.fis_k)
-                              .value(static_cast<int>(P.lod_mapping))
-                              .key("table"),
-                          P.samples, 4, [&](int64_t i, G* r) {
-                            const auto s = ref::prefilterSample(
-                                ref::sequenceSample<G>(b.sequence[static_cast<size_t>(i)]),
-                                roughness, G(double(P.samples)), G(double(P.size)),
-                                G(double(static_cast<float>(P.fis_k))), model);
-                            for (int c = 0; c < 4; ++c) r[c] = s[c];
-                          });
-      total.merge(
-          accumulate("prefilter-table", comps, P.samples, [&](int64_t i, TermAccumulator& acc) {
-            const glm::vec4& g = b.raw_tables[static_cast<size_t>(level * P.samples + i)];
-            const int64_t key = int64_t{level} << 32 | i;
-            for (int c = 0; c < 4; ++c) acc.add(key, c, g[c], refs[static_cast<size_t>(4 * i + c)]);
-          }));
-    }
-    out.rows.push_back(finish(total, [](int64_t key) {
-      return "level " + std::to_string(key >> 32) + ", sample " + std::to_string(key & 0xffffffff);
-    }));
-  }
-  {  // Prefiltered level 0: the source's level 0, unchanged.
-    const int padded = P.size + 2;
-    out.rows.push_back(
-        finish(accumulate("prefiltered-L0", kRgb, int64_t{6} * padded * padded,
+  return makeRow(total, c.group, [](int64_t key) {
+    return "level " + std::to_string(key >> 32) + ", sample " + std::to_string(key & 0xffffffff);
+  });
+}
+
+// Prefiltered level 0: the source's level 0, unchanged.
+Row prefilteredL0Row(const BakeRows& c) {
+  const auto& env = c.b.env;
+  const auto& L = c.b.layout;
+  const int padded = c.b.params.size + 2;
+  return c.row(accumulate("prefilterRadiance L0", kRgb, int64_t{6} * padded * padded,
                           [&](int64_t k, TermAccumulator& acc) {
                             const int face = static_cast<int>(k / (padded * padded));
                             const int i = static_cast<int>(k % padded) - 1;
@@ -276,100 +264,136 @@ IblComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model,
                             const auto s = ref::texel3<G>(env, L.source.index(0, face, i, j));
                             addRgb(acc, texelKey(0, face, i, j),
                                    env[static_cast<size_t>(L.prefiltered.index(0, face, i, j))], s);
-                          }),
-               describeTexelKey));
-  }
-  for (int level = 1; level < P.levels; ++level) {  // GGX prefiltering, level by level
-    const int n = L.prefiltered.levelSize(level);
-    const int first = b.table_first[static_cast<size_t>(level)];
-    const int count = b.table_count[static_cast<size_t>(level)];
-    const std::string term = "prefiltered-L" + std::to_string(level);
-    const int64_t texels = int64_t{6} * n * n;
-    const auto refs = referenceValues(
-        cache,
-        InputHash()
-            .add(env, L.source.offset, source_texels)
-            .add(b.tables.data() + first, static_cast<size_t>(count))
-            .value(level)
-            .key(term),
-        texels, 3, [&](int64_t k, G* r) {
-          const auto t = levelTexel(k, n);
-          store(r, ref::prefilterRadiance(env, L.source, texelDirection(t.face, t.i, t.j, n),
-                                          b.tables, first, count));
-        });
-    out.rows.push_back(finish(
-        accumulate(term, kRgb, texels,
-                   [&](int64_t k, TermAccumulator& acc) {
-                     const auto t = levelTexel(k, n);
-                     addRgb(acc, texelKey(level, t.face, t.i, t.j),
-                            env[static_cast<size_t>(L.prefiltered.index(level, t.face, t.i, t.j))],
-                            &refs[static_cast<size_t>(3 * k)]);
-                   }),
-        describeTexelKey));
-  }
-  {  // Irradiance.
-    const int n = P.irradiance_size;
-    const int q = std::countr_zero(static_cast<unsigned>(P.size)) -
-                  std::countr_zero(static_cast<unsigned>(P.irradiance_source_size));
-    const int64_t texels = int64_t{6} * n * n;
-    const int64_t solid = L.solid_angles[static_cast<size_t>(q)];
-    const int sn = L.source.levelSize(q);
-    const auto refs = referenceValues(
-        cache,
-        InputHash()
-            .add(env, L.source.offset, source_texels)
-            .add(env, solid, int64_t{sn} * sn)
-            .value(n)
-            .value(q)
-            .key("irradiance"),
-        texels, 3, [&](int64_t k, G* r) {
-          const auto t = levelTexel(k, n);
-          store(r, ref::irradianceOverPi(env, L.source, q, texelDirection(t.face, t.i, t.j, n),
-                                         solid));
-        });
-    out.rows.push_back(finish(
-        accumulate("irradiance", kRgb, texels,
-                   [&](int64_t k, TermAccumulator& acc) {
-                     const auto t = levelTexel(k, n);
-                     addRgb(acc, texelKey(0, t.face, t.i, t.j),
-                            env[static_cast<size_t>(L.irradiance.index(0, t.face, t.i, t.j))],
-                            &refs[static_cast<size_t>(3 * k)]);
-                   }),
-        describeTexelKey));
-  }
-  {  // The DFG table.
-    const int w = L.dfg.width, h = L.dfg.height;
-    const bool ms = P.dfg_form == ref::DfgForm::kMultiscatter;
-    const auto refs =
-        referenceValues(cache,
-                        InputHash()
-                            .add(b.dfg_sequence.data(), b.dfg_sequence.size())
-                            .value(w)
-                            .value(h)
-                            .value(static_cast<int>(P.dfg_geometry))
-                            .value(ms)
-                            .key("dfg"),
-                        int64_t{w} * h, 2, [&](int64_t k, G* r) {
-                          const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
-                          const G NoV = (G(double(x)) + G(0.5)) / G(double(w));
-                          const G roughness = (G(double(y)) + G(0.5)) / G(double(h));
-                          const auto AB = ref::integrateDFG(NoV, roughness, b.dfg_sequence,
-                                                            P.dfg_samples, P.dfg_geometry, model);
-                          r[0] = ms ? AB.y : AB.x;
-                          r[1] = ms ? AB.x + AB.y : AB.y;
-                        });
-    out.rows.push_back(
-        finish(accumulate("dfg", {"x", "y"}, int64_t{w} * h,
-                          [&](int64_t k, TermAccumulator& acc) {
-                            const glm::vec4& g = env[static_cast<size_t>(L.dfg.offset + k)];
-                            acc.add(k, 0, g.x, refs[static_cast<size_t>(2 * k)]);
-                            acc.add(k, 1, g.y, refs[static_cast<size_t>(2 * k + 1)]);
-                          }),
-               [w](int64_t k) {
-                 const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
-                 return "texel (" + std::to_string(x) + ", " + std::to_string(y) + ")";
-               }));
-  }
+                          }));
+}
+
+// GGX prefiltering of one level.
+Row prefilteredRow(const BakeRows& c, int level) {
+  const auto& env = c.b.env;
+  const auto& L = c.b.layout;
+  const int n = L.prefiltered.levelSize(level);
+  const int first = c.b.table_first[static_cast<size_t>(level)];
+  const int count = c.b.table_count[static_cast<size_t>(level)];
+  const std::string term = "prefilterRadiance L" + std::to_string(level);
+  const int64_t texels = int64_t{6} * n * n;
+  const auto refs = referenceValues(
+      c.cache,
+      InputHash()
+          .add(env, L.source.offset, c.sourceTexels())
+          .add(c.b.tables.data() + first, static_cast<size_t>(count))
+          .value(level)
+          .key("prefiltered-L" + std::to_string(level)),
+      texels, 3, [&](int64_t k, G* r) {
+        const auto t = levelTexel(k, n);
+        store(r, ref::prefilterRadiance(env, L.source, texelDirection(t.face, t.i, t.j, n),
+                                        c.b.tables, first, count));
+      });
+  return c.row(accumulate(term, kRgb, texels, [&](int64_t k, TermAccumulator& acc) {
+    const auto t = levelTexel(k, n);
+    addRgb(acc, texelKey(level, t.face, t.i, t.j),
+           env[static_cast<size_t>(L.prefiltered.index(level, t.face, t.i, t.j))],
+           &refs[static_cast<size_t>(3 * k)]);
+  }));
+}
+
+Row irradianceRow(const BakeRows& c) {
+  const auto& env = c.b.env;
+  const auto& L = c.b.layout;
+  const auto& P = c.b.params;
+  const int n = P.irradiance_size;
+  const int q = std::countr_zero(static_cast<unsigned>(P.size)) -
+                std::countr_zero(static_cast<unsigned>(P.irradiance_source_size));
+  const int64_t texels = int64_t{6} * n * n;
+  const int64_t solid = L.solid_angles[static_cast<size_t>(q)];
+  const int sn = L.source.levelSize(q);
+  const auto refs = referenceValues(
+      c.cache,
+      InputHash()
+          .add(env, L.source.offset, c.sourceTexels())
+          .add(env, solid, int64_t{sn} * sn)
+          .value(n)
+          .value(q)
+          .key("irradiance"),
+      texels, 3, [&](int64_t k, G* r) {
+        const auto t = levelTexel(k, n);
+        store(r,
+              ref::irradianceOverPi(env, L.source, q, texelDirection(t.face, t.i, t.j, n), solid));
+      });
+  return c.row(accumulate("irradianceOverPi", kRgb, texels, [&](int64_t k, TermAccumulator& acc) {
+    const auto t = levelTexel(k, n);
+    addRgb(acc, texelKey(0, t.face, t.i, t.j),
+           env[static_cast<size_t>(L.irradiance.index(0, t.face, t.i, t.j))],
+           &refs[static_cast<size_t>(3 * k)]);
+  }));
+}
+
+Image blank(int w, int h, int channels) {
+  Image im;
+  im.width = w;
+  im.height = h;
+  im.channels = channels;
+  im.pixels.assign(static_cast<size_t>(w) * h * channels, 0.0f);
+  return im;
+}
+
+// The DFG table, with the reference table and the per-texel error as images.
+Row dfgRow(const BakeRows& c, BakeComparison& out) {
+  const auto& env = c.b.env;
+  const auto& L = c.b.layout;
+  const auto& P = c.b.params;
+  const int w = L.dfg.width, h = L.dfg.height;
+  const bool ms = P.dfg_form == ref::DfgForm::kMultiscatter;
+  const auto refs =
+      referenceValues(c.cache,
+                      InputHash()
+                          .add(c.b.dfg_sequence.data(), c.b.dfg_sequence.size())
+                          .value(w)
+                          .value(h)
+                          .value(static_cast<int>(P.dfg_geometry))
+                          .value(ms)
+                          .key("dfg"),
+                      int64_t{w} * h, 2, [&](int64_t k, G* r) {
+                        const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
+                        const G NoV = (G(double(x)) + G(0.5)) / G(double(w));
+                        const G roughness = (G(double(y)) + G(0.5)) / G(double(h));
+                        const auto AB = ref::integrateDFG(NoV, roughness, c.b.dfg_sequence,
+                                                          P.dfg_samples, P.dfg_geometry, c.model);
+                        r[0] = ms ? AB.y : AB.x;
+                        r[1] = ms ? AB.x + AB.y : AB.y;
+                      });
+  out.dfg_reference = blank(w, h, 3);
+  out.dfg_error = blank(w, h, 1);
+  const TermAccumulator acc =
+      accumulate("integrateDFG", {"x", "y"}, int64_t{w} * h, [&](int64_t k, TermAccumulator& a) {
+        const glm::vec4& g = env[static_cast<size_t>(L.dfg.offset + k)];
+        const auto u = static_cast<size_t>(k);
+        const double ex = a.add(k, 0, g.x, refs[2 * u]);
+        const double e = std::max(ex, a.add(k, 1, g.y, refs[2 * u + 1]));
+        out.dfg_error.pixels[u] = static_cast<float>(std::min(e, 1e30));
+        out.dfg_reference.pixels[3 * u] = static_cast<float>(refs[2 * u].value);
+        out.dfg_reference.pixels[3 * u + 1] = static_cast<float>(refs[2 * u + 1].value);
+      });
+  return makeRow(acc, c.group, [w](int64_t k) {
+    const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
+    return "texel (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+  });
+}
+
+}  // namespace
+
+BakeComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model,
+                           IblReferenceCache* cache, const std::string& group) {
+  const BakeRows c{b, model, cache, group};
+  BakeComparison out;
+  out.rows.push_back(cubeRow(c));
+  out.rows.push_back(downsampleRow(c));
+  out.rows.push_back(bordersRow(c));
+  out.rows.push_back(tablesRow(c));
+  out.rows.push_back(prefilteredL0Row(c));
+  for (int level = 1; level < b.params.levels; ++level)
+    out.rows.push_back(prefilteredRow(c, level));
+  out.rows.push_back(irradianceRow(c));
+  out.rows.push_back(dfgRow(c, out));
   return out;
 }
 
@@ -415,79 +439,72 @@ std::vector<IblGpuResult> IblLookupKernel::run(const std::vector<BrdfSample>& sa
   return results;
 }
 
-IblComparison compareLookups(const std::vector<BrdfSample>& samples,
-                             const std::vector<IblGpuResult>& gpu, const ibl::BakeResult& bake,
-                             bool energy, const ref::BrdfModel& model) {
+std::vector<Row> compareLookups(const std::vector<BrdfSample>& samples,
+                                const std::vector<IblGpuResult>& gpu, const ibl::BakeResult& bake,
+                                bool energy, const ref::BrdfModel& model,
+                                const std::string& group) {
   const ref::EnvTexels& env = bake.env;
   ref::IblEnvironment e = bake.environment();
   e.energy_compensation = energy;
-  const int64_t n = static_cast<int64_t>(samples.size());
-  auto inputs = [&](int64_t i, ref::SceneVectors<G>& sv, ref::MatProps<G>& mat) {
-    const BrdfSample& s = samples[static_cast<size_t>(i)];
-    const IblGpuResult& g = gpu[static_cast<size_t>(i)];
-    sv.N = ref::fromFloat<G>(glm::vec3(s.N));
-    sv.R = ref::fromFloat<G>(glm::vec3(g.R_NoV));
-    sv.NoV = G(double(g.R_NoV.w));
-    mat.metalness = G(double(s.material.x));
-    mat.ambient_occlusion = G(double(s.material.y));
-    mat.roughness = G(double(s.color_roughness.w));
-    mat.color = ref::fromFloat<G>(glm::vec3(s.color_roughness));
+  // A row per lookup: the GPU's values and the reference's, on the sample's material and the
+  // GPU's own R and NoV (the lookups' inputs).
+  using Lookup = std::function<void(const IblGpuResult&, const ref::SceneVectors<G>&,
+                                    const ref::MatProps<G>&, TermAccumulator&, int64_t)>;
+  struct LookupRow {
+    std::string name;
+    std::vector<std::string> components;
+    Lookup add;
   };
-  auto where = [](int64_t i) { return "sweep sample " + std::to_string(i); };
-  IblComparison out;
-  out.rows.push_back(finish(
-      accumulate("dfg-lookup", {"A", "B", "lod"}, n,
-                 [&](int64_t i, TermAccumulator& acc) {
-                   ref::SceneVectors<G> sv;
-                   ref::MatProps<G> mat;
-                   inputs(i, sv, mat);
-                   const auto AB = ref::sampleDFG(env, e, sv.NoV, mat.roughness);
-                   const auto& g = gpu[static_cast<size_t>(i)].dfg;
-                   acc.add(i, 0, g.x, AB.x);
-                   acc.add(i, 1, g.y, AB.y);
-                   acc.add(i, 2, g.z,
-                           ref::roughnessToLod(mat.roughness, e.prefiltered.levels, e.lod_mapping));
-                 }),
-      where));
-  out.rows.push_back(
-      finish(accumulate("specular-color", kRgb, n,
-                        [&](int64_t i, TermAccumulator& acc) {
-                          ref::SceneVectors<G> sv;
-                          ref::MatProps<G> mat;
-                          inputs(i, sv, mat);
-                          const auto AB = ref::sampleDFG(env, e, sv.NoV, mat.roughness);
-                          addRgb(acc, i, gpu[static_cast<size_t>(i)].specular,
-                                 ref::iblSpecularColor(e, ref::computeF0(mat, model), AB));
-                        }),
-             where));
-  out.rows.push_back(finish(accumulate("prefiltered-lookup", kRgb, n,
-                                       [&](int64_t i, TermAccumulator& acc) {
-                                         ref::SceneVectors<G> sv;
-                                         ref::MatProps<G> mat;
-                                         inputs(i, sv, mat);
-                                         addRgb(
-                                             acc, i, gpu[static_cast<size_t>(i)].prefiltered,
-                                             ref::samplePrefiltered(env, e, sv.R, mat.roughness));
-                                       }),
-                            where));
-  out.rows.push_back(finish(accumulate("irradiance-lookup", kRgb, n,
-                                       [&](int64_t i, TermAccumulator& acc) {
-                                         ref::SceneVectors<G> sv;
-                                         ref::MatProps<G> mat;
-                                         inputs(i, sv, mat);
-                                         addRgb(acc, i, gpu[static_cast<size_t>(i)].irradiance,
-                                                ref::sampleIrradiance(env, e, sv.N));
-                                       }),
-                            where));
-  out.rows.push_back(finish(accumulate("ibl", kRgb, n,
-                                       [&](int64_t i, TermAccumulator& acc) {
-                                         ref::SceneVectors<G> sv;
-                                         ref::MatProps<G> mat;
-                                         inputs(i, sv, mat);
-                                         addRgb(acc, i, gpu[static_cast<size_t>(i)].ibl,
-                                                ref::computeIBL(env, sv, mat, e, model));
-                                       }),
-                            where));
+  const LookupRow dfg{
+      "sampleDFG",
+      {"A", "B", "lod"},
+      [&](const auto& g, const auto& sv, const auto& mat, auto& acc, int64_t i) {
+        const auto AB = ref::sampleDFG(env, e, sv.NoV, mat.roughness);
+        acc.add(i, 0, g.dfg.x, AB.x);
+        acc.add(i, 1, g.dfg.y, AB.y);
+        acc.add(i, 2, g.dfg.z,
+                ref::roughnessToLod(mat.roughness, e.prefiltered.levels, e.lod_mapping));
+      }};
+  const std::string suffix = energy ? " (compensated)" : "";
+  const LookupRow specular{
+      "iblSpecularColor" + suffix, kRgb,
+      [&](const auto& g, const auto& sv, const auto& mat, auto& acc, int64_t i) {
+        const auto AB = ref::sampleDFG(env, e, sv.NoV, mat.roughness);
+        addRgb(acc, i, g.specular, ref::iblSpecularColor(e, ref::computeF0(mat, model), AB));
+      }};
+  const LookupRow prefiltered{
+      "samplePrefiltered", kRgb,
+      [&](const auto& g, const auto& sv, const auto& mat, auto& acc, int64_t i) {
+        addRgb(acc, i, g.prefiltered, ref::samplePrefiltered(env, e, sv.R, mat.roughness));
+      }};
+  const LookupRow irradiance{"sampleIrradiance", kRgb,
+                             [&](const auto& g, const auto& sv, const auto&, auto& acc, int64_t i) {
+                               addRgb(acc, i, g.irradiance, ref::sampleIrradiance(env, e, sv.N));
+                             }};
+  const LookupRow ibl{"computeIBL" + suffix, kRgb,
+                      [&](const auto& g, const auto& sv, const auto& mat, auto& acc, int64_t i) {
+                        addRgb(acc, i, g.ibl, ref::computeIBL(env, sv, mat, e, model));
+                      }};
+  // With compensation only iblSpecularColor and computeIBL change.
+  const std::vector<const LookupRow*> rows =
+      energy ? std::vector<const LookupRow*>{&specular, &ibl}
+             : std::vector<const LookupRow*>{&dfg, &specular, &prefiltered, &irradiance, &ibl};
+  std::vector<Row> out;
+  for (const LookupRow* r : rows) {
+    const TermAccumulator acc =
+        accumulate(r->name, r->components, static_cast<int64_t>(samples.size()),
+                   [&](int64_t i, TermAccumulator& a) {
+                     const BrdfSample& s = samples[static_cast<size_t>(i)];
+                     const IblGpuResult& g = gpu[static_cast<size_t>(i)];
+                     ref::SceneVectors<G> sv;
+                     sv.N = vec3Of<G>(s.N);
+                     sv.R = vec3Of<G>(g.R_NoV);
+                     sv.NoV = G(double(g.R_NoV.w));
+                     r->add(g, sv, materialOf<G>(s), a, i);
+                   });
+    out.push_back(
+        makeRow(acc, group, [](int64_t i) { return "sweep sample " + std::to_string(i); }));
+  }
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "check/brdf_sample.h"
+#include "check/stage.h"
 #include "check/term_stats.h"
 #include "gpu/program.h"
 #include "ibl/bake.h"
@@ -16,29 +17,24 @@
 
 namespace pbrcheck::check {
 
-// One row: its statistics and where its worst value lies ("level 1, face -Y, texel (3, 0)").
-struct IblRow {
-  TermStats stats;
-  std::string worst_where;
-};
-
-struct IblComparison {
-  std::vector<IblRow> rows;
-  bool pass() const;
-  const IblRow* find(const std::string& term) const;
-};
-
 // Reference values of the bake's stages, kept by a hash of each stage's inputs: a mutant that
 // leaves a stage's inputs unchanged reuses its reference (the expensive part of the check).
 struct IblReferenceCache {
   std::map<std::string, std::vector<ref::GlslFloat>> values;
 };
 
-// Rows: cube (equirect to cube, level 0), downsample, borders (every border texel of every
-// pyramid), prefilter-table, prefiltered-L0 (a copy of the source) and one row per further level,
-// irradiance, dfg.
-IblComparison compareBake(const ibl::BakeResult& bake, const ref::BrdfModel& model,
-                          IblReferenceCache* cache = nullptr);
+// The bake's rows, each named by its reference twin: equirectToCubeTexel (level 0 of the source),
+// downsampleTexel, cubeBorderSource (every border texel of every pyramid), prefilterSample (the
+// sample tables), "prefilterRadiance L0" (a copy of the source) and one row per further level,
+// irradianceOverPi, integrateDFG; each row's place is "level 1, face -Y, texel (3, 0)". The DFG
+// table's reference and its per-texel error over the tolerance come with them.
+struct BakeComparison {
+  std::vector<Row> rows;
+  Image dfg_reference;  // A, B, 0 as the reference computes them
+  Image dfg_error;      // per texel, max |gpu - ref| / tolerance over A and B
+};
+BakeComparison compareBake(const ibl::BakeResult& bake, const ref::BrdfModel& model,
+                           IblReferenceCache* cache = nullptr, const std::string& group = "");
 
 // What the lookup kernel writes per configuration (check/kernels/ibl_terms.comp).
 struct IblGpuResult {
@@ -62,9 +58,12 @@ class IblLookupKernel {
   gpu::Program program_;
 };
 
-// Rows: dfg-lookup (A, B, lod), specular-color, prefiltered-lookup, irradiance-lookup, ibl.
-IblComparison compareLookups(const std::vector<BrdfSample>& samples,
-                             const std::vector<IblGpuResult>& gpu, const ibl::BakeResult& bake,
-                             bool energy_compensation, const ref::BrdfModel& model);
+// The lookups' rows: sampleDFG (A, B, lod), iblSpecularColor, samplePrefiltered,
+// sampleIrradiance, computeIBL; with energy compensation only the two it changes,
+// "iblSpecularColor (compensated)" and "computeIBL (compensated)".
+std::vector<Row> compareLookups(const std::vector<BrdfSample>& samples,
+                                const std::vector<IblGpuResult>& gpu, const ibl::BakeResult& bake,
+                                bool energy_compensation, const ref::BrdfModel& model,
+                                const std::string& group = "");
 
 }  // namespace pbrcheck::check

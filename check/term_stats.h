@@ -105,6 +105,15 @@ void accumulateInOrder(std::vector<TermAccumulator>& rows, int64_t count, int64_
     for (size_t t = 0; t < rows.size(); ++t) rows[t].merge(p[t]);
 }
 
+// The same for one row.
+template <class F>
+void accumulateInOrder(TermAccumulator& row, int64_t count, int64_t chunk, F&& add) {
+  std::vector<TermAccumulator> rows{row.emptyCopy()};
+  accumulateInOrder(rows, count, chunk,
+                    [&](int64_t k, std::vector<TermAccumulator>& acc) { add(k, acc[0]); });
+  row.merge(rows[0]);
+}
+
 // Distance in units in the last place between two finite floats (0 for a == b, 1 for neighbours).
 int64_t ulpDistance(float a, float b);
 

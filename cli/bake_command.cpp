@@ -1,13 +1,16 @@
 #include <cstdio>
 #include <iostream>
 
+#include "check/bake_stage.h"
+#include "check/result.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "gpu/context.h"
 #include "ibl/bake.h"
-#include "ibl/bake_output.h"
 #include "ibl/environments.h"
 #include "io/error.h"
+#include "reports/result_files.h"
+#include "util/stopwatch.h"
 
 namespace pbrcheck::cli {
 
@@ -84,19 +87,19 @@ int runBake(const BakeOptions& o) {
               << ctx->info().platform << "]\n"
               << "Environment: " << o.environment << " (" << env.width << " x " << env.height
               << ")\n";
+  const util::Stopwatch clock;
   ibl::Baker baker(p);
   // A stage counter: the stages differ too much in cost for an estimate of the time left.
-  const int stages = static_cast<int>(ibl::kBakeStages.size());
-  Progress bar(std::string("bake: ") + ibl::kBakeStages[0], stages,
-               {.quiet = o.quiet, .eta = false});
-  bar.update(0);
-  const ibl::BakeResult result = baker.bake(env, [&](int done) {
-    bar.setLabel(done < stages ? std::string("bake: ") + ibl::kBakeStages[done] : "bake");
-    bar.update(done);
-  });
+  Progress bar({.quiet = o.quiet});
+  bar.start("bake", static_cast<int64_t>(ibl::kBakeStages.size()), false);
+  const ibl::BakeResult result = baker.bake(env, bar);
   bar.finish();
-  const auto files =
-      ibl::writeBake(o.output, result, o.environment, env, ctx->info(), {.float32 = o.float32});
+  check::ResultDocument doc{
+      "pbrcheck bake",
+      check::currentProvenance(ctx->info()),
+      {check::bakeResult(result, o.environment, env, o.float32, clock.seconds())},
+      ctx->takeDebugMessages()};
+  const auto files = reports::writeResultFolder(o.output, doc, "bake.json");
   if (!o.quiet) {
     std::printf("Bake: %.0f ms on the GPU (", result.total_ms);
     for (size_t i = 0; i < result.timings.size(); ++i)

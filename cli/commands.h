@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gpu/shader_source.h"
-#include "reports/validate_report.h"
+#include "io/error.h"
 
 namespace pbrcheck::cli {
 

@@ -4,21 +4,24 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.h"
 #include "gpu/gl_faults.h"
 #include "io/error.h"
+#include "util/provenance.h"
 
 int main(int argc, char** argv) {
   using namespace pbrcheck;
-  reports::setInvocation(argc, argv);
+  util::setInvocation(argc, argv);
   CLI::App app{
       "pbrcheck: cross-checks a PBR shader on the GPU against a double-precision "
       "reference, and proves the check catches seeded shader bugs."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", reports::pbrcheckVersion());
+  app.set_version_flag("--version", util::versionString());
 
   cli::ValidateOptions validate;
   cli::addValidateCommand(app, validate);
@@ -49,6 +52,12 @@ int main(int argc, char** argv) {
     return kExitInputError;
   }
 
+  // PBRCHECK_DRY_RUN=1: the command line is parsed and checked, nothing runs (tests/docs_test
+  // runs every command the documentation shows; the long ones so).
+  if (const char* dry = std::getenv("PBRCHECK_DRY_RUN"); dry && std::string(dry) == "1") {
+    std::printf("pbrcheck: dry run: the command line is valid\n");
+    return kExitPass;
+  }
   try {
     for (CLI::App* sub : app.get_subcommands()) {
       if (sub->get_name() == "validate") return cli::runValidate(validate);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <ostream>
 
 namespace pbrcheck::cli {
 
@@ -97,6 +98,27 @@ void Progress::clear() {
 void Progress::finish() {
   clear();
   finished_ = true;
+}
+
+void Progress::start(const std::string& label, int64_t total, bool eta) {
+  clear();
+  if (options_.log && !options_.quiet) *options_.log << "... " << label << "\n" << std::flush;
+  label_ = label;
+  total_ = total;
+  options_.eta = eta;
+  done_ = 0;
+  start_ = now();
+  drawn_once_ = false;
+  finished_ = false;
+  update(0);
+}
+
+void Progress::relabel(const std::string& label) {
+  label_ = label;
+  if (enabled_ && !finished_) {
+    drawn_once_ = false;  // redraw at once with the new label
+    update(done_);
+  }
 }
 
 }  // namespace pbrcheck::cli

@@ -3,13 +3,16 @@
 #include <iostream>
 
 #include "check/frame_check.h"
+#include "check/frame_stage.h"
+#include "check/result.h"
 #include "cli/commands.h"
 #include "gpu/context.h"
 #include "io/error.h"
 #include "io/files.h"
 #include "render/renderer.h"
-#include "reports/frame_report.h"
-#include "reports/validate_report.h"
+#include "reports/pixel_probe.h"
+#include "reports/result_files.h"
+#include "reports/terminal.h"
 
 namespace pbrcheck::cli {
 
@@ -76,9 +79,9 @@ int runRender(const RenderOptions& o) {
   if (std::filesystem::exists(out, ec) ? !std::filesystem::is_directory(out, ec)
                                        : !std::filesystem::is_directory(parent, ec))
     throw InputError(o.output + ": cannot write the frame there: " +
-                     (std::filesystem::exists(out, ec) ? "not a folder"
-                                                       : "folder " + parent.string() +
-                                                             " does not exist"));
+                     (std::filesystem::exists(out, ec)
+                          ? "not a folder"
+                          : "folder " + parent.string() + " does not exist"));
 
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
   if (!o.quiet)
@@ -88,21 +91,37 @@ int runRender(const RenderOptions& o) {
   renderer.renderTimed();  // the first frame compiles the shaders' variants; its time is not the
                            // frame's
   const render::Frame frame = renderer.render();
-  std::filesystem::create_directories(out, ec);
-  if (!std::filesystem::is_directory(out, ec))
-    throw InputError(o.output + ": cannot create the output folder" +
-                     (ec ? ": " + ec.message() : std::string()));
-  std::vector<std::filesystem::path> files = reports::writeFrame(out, frame, renderer, ctx->info());
+  check::ResultDocument rendered{"pbrcheck render",
+                                 check::currentProvenance(ctx->info()),
+                                 {check::renderResult(frame, renderer)},
+                                 ctx->takeDebugMessages()};
+  std::vector<std::filesystem::path> files =
+      reports::writeResultFolder(out, rendered, "render.json");
   int exit_code = kExitPass;
   if (check) {
     const render::Frame recorded = renderer.renderRecorded();
-    const check::FrameComparison cmp = check::checkFrame(recorded, renderer);
-    const auto more = reports::writeFrameCheck(out, cmp, recorded);
+    check::FrameComparison cmp = check::checkFrame(recorded, renderer);
+    const Image heat = check::errorHeatMap(cmp.error);
+    check::ResultDocument checked{
+        "pbrcheck render --check",
+        rendered.provenance,
+        {check::pixelCheckResult("render-check", "Pixel check of the rendered frame",
+                                 std::move(cmp), renderer.scene())},
+        {}};
+    check::StageImage png;
+    png.id = "error_heat_map";
+    png.caption = "error / tolerance, inferno over log10 in [-4, 1]";
+    png.kind = check::StageImage::Kind::kDisplay;
+    png.file = "error.png";
+    png.image = heat;
+    checked.stages[0].images.push_back(std::move(png));
+    checked.gl_messages = ctx->takeDebugMessages();
+    const auto more = reports::writeResultFolder(out, checked, "check.json");
     files.insert(files.end(), more.begin(), more.end());
-    if (!o.quiet) reports::printFrameCheck(std::cout, cmp);
+    if (!o.quiet) reports::printStage(std::cout, checked.stages[0]);
     for (const auto& [x, y] : probes)
       reports::printPixelRecord(std::cout, recorded, renderer, x, y);
-    if (!cmp.pass()) exit_code = kExitCheckFailed;
+    if (!checked.pass()) exit_code = kExitCheckFailed;
   }
   if (!o.quiet) {
     std::printf(

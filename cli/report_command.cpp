@@ -33,9 +33,10 @@ int runReport(const ReportOptions& o) {
   } catch (const nlohmann::json::exception& e) {
     // A value of the wrong type in a result (its structure is checked when it is read).
     std::string files;
-    for (const auto& s : sets)
-      for (const auto* r : {&s.validate, &s.render, &s.render_check, &s.bake, &s.bench})
-        if (*r) files += (files.empty() ? "" : ", ") + (*r)->file.string();
+    for (const auto& s : sets) {
+      for (const auto* r : s.documents()) files += (files.empty() ? "" : ", ") + r->file.string();
+      if (s.bench) files += (files.empty() ? "" : ", ") + s.bench->file.string();
+    }
     throw InputError(files + ": malformed result: " + e.what());
   }
   if (!o.quiet) {

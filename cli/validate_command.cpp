@@ -1,27 +1,22 @@
-#include <chrono>
-#include <cstdio>
+// `pbrcheck validate`: reads and checks every input, runs the stages of check/validate.h, prints
+// each result, writes the result document (--json, --out) and exits 0 when every check passes.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
-#include "check/brdf_check.h"
-#include "check/mutation.h"
+#include "check/result.h"
 #include "check/sweep.h"
+#include "check/validate.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "gpu/context.h"
 #include "ibl/environments.h"
 #include "io/error.h"
-#include "io/files.h"
-#include "reports/frame_report.h"
-#include "reports/ibl_report.h"
-#include "reports/validate_output.h"
+#include "reports/result_files.h"
+#include "reports/terminal.h"
 
 namespace pbrcheck::cli {
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 ref::BrdfModel modelFrom(const ValidateOptions& o) {
   ref::BrdfModel m;
@@ -45,14 +40,72 @@ ref::BrdfModel modelFrom(const ValidateOptions& o) {
   return m;
 }
 
-// Output files are checked before any work, so that a bad path costs nothing.
-void checkOutputPath(const std::string& file, const char* option) {
-  if (file.empty()) return;
-  const auto parent = std::filesystem::absolute(file).parent_path();
-  std::error_code ec;
-  if (!std::filesystem::is_directory(parent, ec))
-    throw InputError(file + ": cannot write " + option + ": folder " + parent.string() +
-                     " does not exist");
+std::optional<check::MutantSet> brdfMutants(const ValidateOptions& o,
+                                            const check::BrdfUnderTest& brdf) {
+  if (!o.mutants && o.mutants_file.empty()) return std::nullopt;
+  if (!o.brdf_file.empty() && o.mutants_file.empty())
+    throw InputError("--mutants seeds its bugs into brdf/brdf.glsl; for --brdf " + o.brdf_file +
+                     " give mutants of your own with --mutants-file FILE");
+  auto set = check::loadMutants(o.mutants_file.empty() ? check::shippedMutantsFile()
+                                                       : std::filesystem::path(o.mutants_file));
+  for (const auto& m : set.mutants) check::applyMutant(brdf, m);  // each applies once
+  return set;
+}
+
+std::optional<check::IblStageOptions> iblOptions(const ValidateOptions& o) {
+  if (o.no_ibl) return std::nullopt;
+  check::IblStageOptions ibl;
+  if (o.long_run) {
+    ibl.equivalence_bake.size = 64;
+    ibl.lookup_samples = 100000;
+    ibl.accuracy.texels_per_axis = 9;
+    ibl.accuracy_environments = {"builtin:sky", "builtin:studio", "builtin:gradient"};
+  }
+  if (!o.ibl_environments.empty()) {
+    for (const auto& spec : o.ibl_environments)
+      if (spec.rfind("builtin:", 0) != 0) ibl::loadEnvironment(spec);  // a bad file: exit 2 now
+    ibl.equivalence_environments = o.ibl_environments;
+    ibl.accuracy_environments = o.ibl_environments;
+    ibl.split_sum_environments = o.ibl_environments;
+  }
+  ibl.mutants = o.mutants && o.brdf_file.empty();
+  return ibl;
+}
+
+// Every input, read and checked before the GPU is touched.
+check::ValidateOptions stageOptions(const ValidateOptions& o) {
+  check::ValidateOptions v;
+  v.brdf.sweep = o.sweep_file.empty() ? check::defaultSweep() : check::loadSweep(o.sweep_file);
+  if (o.sweep_file.empty() == false) v.brdf.sweep_source = o.sweep_file;
+  if (o.count) v.brdf.sweep.count = *o.count;
+  if (o.long_run && !o.count) v.brdf.sweep.count = 10'000'000;
+  v.brdf.model = modelFrom(o);
+  v.brdf.brdf = o.brdf_file.empty() ? check::shippedBrdf() : check::userBrdf(o.brdf_file);
+  v.brdf.mutants = brdfMutants(o, v.brdf.brdf);
+  v.ibl = iblOptions(o);
+  // The frame is drawn with the shipped shaders: it is left out when validating a shader of one's
+  // own (--brdf).
+  if (!o.no_frame && o.brdf_file.empty()) {
+    v.frame.emplace();
+    v.frame->mutants = o.mutants;
+    v.frame->model = v.brdf.model;
+  }
+  reports::checkOutputFolder(o.json_file, "--json");
+  reports::checkOutputFolder(o.out_dir, "--out");
+  return v;
+}
+
+void printInputs(std::ostream& out, const check::ValidateOptions& v) {
+  const auto& m = v.brdf.model;
+  out << "BRDF under test: " << v.brdf.brdf.display_name << "\n"
+      << "Reference model: geometry " << ref::name(m.geometry) << ", diffuse "
+      << ref::name(m.diffuse) << ", min roughness " << m.min_roughness << ", min NoV " << m.min_NoV
+      << "\n"
+      << "Sweep: " << v.brdf.sweep.count << " configurations, seed " << v.brdf.sweep.seed << " ("
+      << v.brdf.sweep_source << ")\n"
+      << "Tolerance: |gpu - ref| <= " << check::kBoundSafetyFactor
+      << " x fp32 error bound of the reference's own operations (GLSL 4.60 §4.7.1)\n\n"
+      << std::flush;
 }
 
 }  // namespace
@@ -108,174 +161,27 @@ int runValidate(const ValidateOptions& o) {
     std::cout << check::defaultSweepJson();
     return kExitPass;
   }
-  // Every input is read and checked before the GPU is touched.
-  check::SweepSpec sweep =
-      o.sweep_file.empty() ? check::defaultSweep() : check::loadSweep(o.sweep_file);
-  if (o.count) sweep.count = *o.count;
-  const ref::BrdfModel model = modelFrom(o);
-  const check::BrdfUnderTest brdf =
-      o.brdf_file.empty() ? check::shippedBrdf() : check::userBrdf(o.brdf_file);
-  std::optional<check::MutantSet> mutants;
-  if (o.mutants || !o.mutants_file.empty()) {
-    if (!o.brdf_file.empty() && o.mutants_file.empty())
-      throw InputError("--mutants seeds its bugs into brdf/brdf.glsl; for --brdf " + o.brdf_file +
-                       " give mutants of your own with --mutants-file FILE");
-    mutants = check::loadMutants(o.mutants_file.empty() ? check::shippedMutantsFile()
-                                                        : std::filesystem::path(o.mutants_file));
-    for (const auto& m : mutants->mutants) check::applyMutant(brdf, m);  // each applies once
-  }
-  checkOutputPath(o.json_file, "--json");
-  checkOutputPath(o.out_dir, "--out");
-  check::IblValidationOptions ibl_options;
-  if (o.long_run) {
-    if (!o.count) sweep.count = 10'000'000;
-    ibl_options.equivalence_bake.size = 64;
-    ibl_options.lookup_samples = 100000;
-    ibl_options.accuracy.texels_per_axis = 9;
-    ibl_options.accuracy_environments = {"builtin:sky", "builtin:studio", "builtin:gradient"};
-  }
-  if (!o.ibl_environments.empty()) {
-    for (const auto& spec : o.ibl_environments)
-      if (spec.rfind("builtin:", 0) != 0) ibl::loadEnvironment(spec);  // a bad file: exit 2 now
-    ibl_options.equivalence_environments = o.ibl_environments;
-    ibl_options.accuracy_environments = o.ibl_environments;
-    ibl_options.split_sum_environments = o.ibl_environments;
-  }
-  ibl_options.mutants = o.mutants && o.brdf_file.empty();
-
+  const check::ValidateOptions inputs = stageOptions(o);
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
-  reports::ValidateRun run;
-  run.gpu = ctx->info();
-  run.brdf = brdf.display_name;
-  run.sweep_source = o.sweep_file.empty() ? "built-in default" : o.sweep_file;
-  run.sweep = sweep;
-  run.model = model;
-
+  check::ResultDocument doc;
+  doc.tool = "pbrcheck validate";
+  doc.provenance = check::currentProvenance(ctx->info());
   std::ostream& out = std::cout;
   if (!o.quiet) {
-    out << "pbrcheck " << reports::pbrcheckVersion() << "\n"
-        << "GPU: " << run.gpu.renderer << " | " << run.gpu.vendor << " | " << run.gpu.version
-        << " [" << run.gpu.platform << "]\n"
-        << "BRDF under test: " << brdf.display_name << "\n"
-        << "Reference model: geometry " << ref::name(model.geometry) << ", diffuse "
-        << ref::name(model.diffuse) << ", min roughness " << model.min_roughness << ", min NoV "
-        << model.min_NoV << "\n"
-        << "Sweep: " << sweep.count << " configurations, seed " << sweep.seed << " ("
-        << run.sweep_source << ")\n"
-        << "Tolerance: |gpu - ref| <= " << check::kBoundSafetyFactor
-        << " x fp32 error bound of the reference's own operations (GLSL 4.60 §4.7.1)\n\n"
-        << std::flush;
+    reports::printProvenance(out, doc.provenance);
+    printInputs(out, inputs);
   }
-
-  const auto t0 = std::chrono::steady_clock::now();
-  check::BrdfKernel kernel(brdf);
-  Progress bar("BRDF sweep", sweep.count, {.quiet = o.quiet});
-  run.comparison = check::checkBrdf(kernel, sweep, model, 1 << 18,
-                                    [&](int64_t done, int64_t) { bar.update(done); });
-  bar.finish();
-  run.seconds_brdf = secondsSince(t0);
-  if (!o.quiet) {
-    reports::printTermTable(out, run.comparison);
-    out << "\n";
-    reports::printWorstCases(out, run.comparison, sweep);
-    out << "\n";
+  Progress progress({.quiet = o.quiet, .log = o.quiet ? nullptr : &out});
+  for (const auto& stage : check::validateStages(inputs)) {
+    doc.stages.push_back(stage.run(progress));
+    if (!o.quiet) reports::printStage(out, doc.stages.back());
   }
-
-  if (mutants) {
-    run.ran_mutants = true;
-    const auto t1 = std::chrono::steady_clock::now();
-    Progress mutant_bar("BRDF mutants", static_cast<int64_t>(mutants->mutants.size()),
-                        {.quiet = o.quiet});
-    for (const auto& m : mutants->mutants) {
-      run.mutants.push_back(check::runMutant(brdf, m, sweep, model));
-      mutant_bar.advance();
-    }
-    mutant_bar.finish();
-    run.seconds_mutants = secondsSince(t1);
-    if (!o.quiet) {
-      reports::printMutationTable(out, run.mutants);
-      out << "\n";
-    }
-  }
-  if (!o.no_ibl) {
-    run.ran_ibl = true;
-    run.ibl = check::validateIbl(ibl_options, model, [&](const std::string& m) {
-      if (!o.quiet) out << "... " << m << "\n" << std::flush;
-    });
-    if (!o.quiet) {
-      out << "\n";
-      reports::printIblEquivalence(out, run.ibl);
-      out << "\n";
-      reports::printIblAccuracy(out, run.ibl);
-      out << "\n";
-      if (!run.ibl.mutants.empty()) {
-        out << "IBL mutants (on " << ibl_options.equivalence_environments.front() << "):\n";
-        reports::printMutationTable(out, run.ibl.mutants);
-        out << "\n";
-      }
-    }
-  }
-  // The frame is drawn with the shipped shaders: it is left out when validating a shader of one's
-  // own (--brdf).
-  if (!o.no_frame && o.brdf_file.empty()) {
-    run.ran_frame = true;
-    run.frame = check::validateFrame(check::frameCheckScene(), check::frameCheckRendererOptions(),
-                                     o.mutants, model, [&](const std::string& m) {
-                                       if (!o.quiet) out << "... " << m << "\n" << std::flush;
-                                     });
-    if (!o.quiet) {
-      out << "\n";
-      reports::printFrameCheck(out, run.frame.comparison);
-      out << "\n";
-      if (!run.frame.mutants.empty()) {
-        out << "Frame mutants (render/mutants.json):\n";
-        reports::printMutationTable(out, run.frame.mutants);
-        out << "\n";
-      }
-    }
-  }
-  run.debug_messages = ctx->takeDebugMessages();
-
-  if (!o.json_file.empty()) writeFileAtomic(o.json_file, reports::toJson(run).dump(2) + "\n");
-  if (!o.out_dir.empty()) reports::writeValidateOutput(o.out_dir, run, reports::toJson(run));
-
-  const bool pass = run.pass();
-  char line[256];
-  std::snprintf(line, sizeof line, "validate: %s (BRDF %.2f s", pass ? "PASS" : "FAIL",
-                run.seconds_brdf);
-  out << line;
-  if (run.ran_ibl) {
-    std::snprintf(line, sizeof line, ", IBL %.1f s: equivalence %s, accuracy %s", run.ibl.seconds,
-                  run.ibl.equivalencePass() ? "pass" : "FAIL",
-                  run.ibl.accuracyPass() ? "pass" : "FAIL");
-    out << line;
-  }
-  if (mutants) {
-    std::snprintf(line, sizeof line, ", %d/%zu BRDF mutants caught in %.2f s", run.mutantsCaught(),
-                  run.mutants.size(), run.seconds_mutants);
-    out << line;
-  }
-  if (!run.ibl.mutants.empty()) {
-    int caught = 0;
-    for (const auto& m : run.ibl.mutants) caught += m.caught ? 1 : 0;
-    std::snprintf(line, sizeof line, ", %d/%zu IBL mutants caught in %.1f s", caught,
-                  run.ibl.mutants.size(), run.ibl.seconds_mutants);
-    out << line;
-  }
-  if (run.ran_frame) {
-    std::snprintf(line, sizeof line, ", frame %.1f s: pixel check %s", run.frame.seconds,
-                  run.frame.comparison.pass() ? "pass" : "FAIL");
-    out << line;
-    if (!run.frame.mutants.empty()) {
-      int caught = 0;
-      for (const auto& m : run.frame.mutants) caught += m.caught ? 1 : 0;
-      std::snprintf(line, sizeof line, ", %d/%zu frame mutants caught in %.1f s", caught,
-                    run.frame.mutants.size(), run.frame.seconds_mutants);
-      out << line;
-    }
-  }
-  out << ")\n";
-  return pass ? kExitPass : kExitCheckFailed;
+  doc.gl_messages = ctx->takeDebugMessages();
+  // --json first: it holds no images (--out records those it writes).
+  if (!o.json_file.empty()) reports::writeResultFile(o.json_file, doc);
+  if (!o.out_dir.empty()) reports::writeResultFolder(o.out_dir, doc, "validate.json");
+  reports::printVerdict(out, "validate", doc);
+  return doc.pass() ? kExitPass : kExitCheckFailed;
 }
 
 }  // namespace pbrcheck::cli

@@ -1,4 +1,4 @@
-# Writes OUTPUT from reports/version.h.in with the current git commit; leaves it untouched when
+# Writes OUTPUT from util/version.h.in with the current git commit; leaves it untouched when
 # nothing changed, so that a build without a new commit recompiles nothing.
 execute_process(COMMAND git -C ${SOURCE_DIR} rev-parse --short=12 HEAD
                 OUTPUT_VARIABLE PBRCHECK_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
@@ -12,4 +12,4 @@ else()
     set(PBRCHECK_GIT_COMMIT "${PBRCHECK_GIT_COMMIT}+changes")
   endif()
 endif()
-configure_file(${SOURCE_DIR}/reports/version.h.in ${OUTPUT} @ONLY)
+configure_file(${SOURCE_DIR}/util/version.h.in ${OUTPUT} @ONLY)

@@ -164,6 +164,19 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum sev
   if (impl->messages.size() < 1000) impl->messages.push_back(std::move(m));
 }
 
+// "NAME (EGL_VENDOR, EGL VERSION)"; NAME from EGL_MESA_query_driver where the display has it.
+std::string driverName(EGLDisplay display) {
+  std::string name;
+  if (hasToken(str(eglQueryString(display, EGL_EXTENSIONS)), "EGL_MESA_query_driver")) {
+    const auto query =
+        reinterpret_cast<const char* (*)(EGLDisplay)>(eglGetProcAddress("eglGetDisplayDriverName"));
+    if (query) name = str(query(display));
+  }
+  const std::string egl = str(eglQueryString(display, EGL_VENDOR)) + ", EGL " +
+                          str(eglQueryString(display, EGL_VERSION));
+  return name.empty() ? egl : name + " (" + egl + ")";
+}
+
 // Opens the display of the chosen platform and initialises it.
 void openDisplay(Context::Impl& impl, const ContextOptions& options) {
   const std::string client = clientExtensions();
@@ -283,6 +296,7 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   ctx->info_.version = str(reinterpret_cast<const char*>(glGetString(GL_VERSION)));
   ctx->info_.glsl_version =
       str(reinterpret_cast<const char*>(glGetString(GL_SHADING_LANGUAGE_VERSION)));
+  ctx->info_.driver = driverName(raw->display);
   if (options.debug) {
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);

@@ -39,6 +39,9 @@ struct DebugMessage {
 struct GpuInfo {
   std::string platform;  // "surfaceless" or "device N"
   std::string renderer, vendor, version, glsl_version;
+  // The EGL driver: its name where EGL_MESA_query_driver tells it ("swrast", "zink", ...), and
+  // EGL's vendor and version: "swrast (Mesa Project, EGL 1.5)".
+  std::string driver;
 };
 
 class Context {

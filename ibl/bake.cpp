@@ -43,8 +43,10 @@ void dispatch(const gpu::Program& p, int x, int y, int z, int local_x, int local
 
 class StageClock {
  public:
-  StageClock(std::vector<StageTiming>& out, const BakeProgress& progress)
-      : out_(out), progress_(progress) {}
+  StageClock(std::vector<StageTiming>& out, util::Progress& progress)
+      : out_(out), progress_(progress) {
+    progress_.relabel(std::string("bake: ") + kBakeStages[0]);
+  }
   void mark(const std::string& stage) {
     glFinish();
     gpu::checkGlFaults("the IBL bake's " + stage + " stage");
@@ -52,12 +54,14 @@ class StageClock {
     assert(out_.size() < kBakeStages.size() && stage == kBakeStages[out_.size()]);
     out_.push_back({stage, std::chrono::duration<double, std::milli>(now - last_).count()});
     last_ = now;
-    if (progress_) progress_(static_cast<int>(out_.size()));
+    progress_.advance();
+    if (out_.size() < kBakeStages.size())
+      progress_.relabel(std::string("bake: ") + kBakeStages[out_.size()]);
   }
 
  private:
   std::vector<StageTiming>& out_;
-  const BakeProgress& progress_;
+  util::Progress& progress_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
@@ -155,7 +159,7 @@ Baker::Baker(const BakeParams& params, const gpu::IncludeOptions& overrides) : p
   }
 }
 
-BakeResult Baker::bake(const Image& equirect, const BakeProgress& progress) {
+BakeResult Baker::bake(const Image& equirect, util::Progress& progress) {
   const gpu::WatchdogScope watchdog(watchdog_name_);
   if (equirect.channels < 3) throw InputError("bake: the environment image needs RGB channels");
   BakeResult r;

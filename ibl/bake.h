@@ -19,6 +19,7 @@
 #include "reference/cube_sampling.h"
 #include "reference/dfg.h"
 #include "reference/ibl.h"
+#include "util/progress.h"
 
 namespace pbrcheck::ibl {
 
@@ -64,8 +65,6 @@ struct BakeLayout {
 inline constexpr std::array<const char*, 8> kBakeStages = {
     "upload", "equirect-to-cube", "source-pyramid", "prefilter-tables", "prefilter", "irradiance",
     "dfg",    "readback"};
-// Told after each stage how many of kBakeStages are done (for a progress bar).
-using BakeProgress = std::function<void(int stages_done)>;
 
 struct StageTiming {
   std::string stage;
@@ -92,7 +91,9 @@ class Baker {
   // Compiles the bake kernels; `overrides` replace included files (mutants). ShaderError if a
   // kernel does not compile.
   explicit Baker(const BakeParams& params, const gpu::IncludeOptions& overrides = {});
-  BakeResult bake(const Image& equirect, const BakeProgress& progress = {});
+  // `progress` advances by one after each of kBakeStages, relabelled with the next one (its
+  // phase is the caller's to start and finish).
+  BakeResult bake(const Image& equirect, util::Progress& progress = util::silentProgress());
 
   // Binds the environment buffer of the last bake, still on the GPU, where ibl/cubemap.glsl
   // reads and writes it (binding and texture unit PBR_ENV_BINDING), for shading kernels.

@@ -1,8 +1,7 @@
 #include "ibl/bake_output.h"
 
-#include "io/error.h"
-#include "io/files.h"
-#include "reports/version.h"
+#include <cctype>
+#include <filesystem>
 
 namespace pbrcheck::ibl {
 namespace {
@@ -83,83 +82,70 @@ json bakeParamsJson(const BakeParams& p) {
                "Hammersley (i / N, radical inverse of i), cos and sin of 2 pi v in double"}};
 }
 
-std::vector<std::filesystem::path> writeBake(const std::filesystem::path& dir,
-                                             const BakeResult& bake, const std::string& source,
-                                             const Image& source_image, const gpu::GpuInfo& gpu,
-                                             const BakeOutputOptions& options) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir))
-    throw InputError(dir.string() + ": cannot create the output folder" +
-                     (ec ? ": " + ec.message() : std::string()));
-  const BakeParams& p = bake.params;
-  std::vector<std::filesystem::path> written;
-  json images = json::object();
-  auto write = [&](const std::string& file, const Image& img, ExrWriteOptions o) {
-    writeExr(dir / file, img, o);
-    written.push_back(dir / file);
-    images[file] = {{"width", img.width},
-                    {"height", img.height},
-                    {"pixel_sha1", pixelHash(img)},
-                    {"half", o.half}};
-  };
+Image stackedToCross(const Image& stacked) {
+  const int n = stacked.width;
+  Image im;
+  im.width = 4 * n;
+  im.height = 3 * n;
+  im.channels = stacked.channels;
+  im.pixels.assign(static_cast<size_t>(im.width) * im.height * im.channels, 0.0f);
+  // (column, row) of each face in the cross, in OpenGL's face order +X, -X, +Y, -Y, +Z, -Z.
+  constexpr int kCell[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}};
+  for (int face = 0; face < 6 && (face + 1) * n <= stacked.height; ++face)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (int c = 0; c < im.channels; ++c)
+          im.at(kCell[face][0] * n + i, kCell[face][1] * n + j, c) = stacked.at(i, face * n + j, c);
+  return im;
+}
 
-  {
-    ExrWriteOptions o;
-    o.half = !options.float32;
-    o.channel_names = {"R", "G"};
-    const bool ms = p.dfg_form == ref::DfgForm::kMultiscatter;
-    o.attributes = {
-        {"pbrcheck:x_axis", "NoV = (x + 0.5) / width"},
-        {"pbrcheck:y_axis",
-         "perceptual roughness = (y + 0.5) / height; row 0 (the top) is the smoothest"},
-        {"pbrcheck:channels",
-         ms ? "R = B, G = A + B (Filament's multiscatter form): specular = mix(R, G, f0)"
-            : "R = A, G = B: specular = f0 R + G (Karis 2013)"},
-        {"pbrcheck:geometry", name(p.dfg_geometry)},
-        {"pbrcheck:samples", std::to_string(p.dfg_samples)}};
-    write("dfg.exr", dfgImage(bake), o);
-  }
-  for (int level = 0; level < p.levels; ++level) {
-    ExrWriteOptions o;
-    o.half = false;
-    o.envmap = "cube";
-    o.attributes = {{"pbrcheck:level", std::to_string(level)},
-                    {"pbrcheck:roughness", str(p.levelRoughness(level))},
-                    {"pbrcheck:lod_mapping", name(p.lod_mapping)},
-                    {"pbrcheck:faces", kFaceOrder}};
-    write("prefiltered_" + std::to_string(level) + ".exr",
-          cubeLevelImage(bake.env, bake.layout.prefiltered, level), o);
-  }
-  {
-    ExrWriteOptions o;
-    o.half = false;
-    o.envmap = "cube";
-    o.attributes = {{"pbrcheck:irradiance", "E / pi (Lambert shading is diffuse_color * value)"},
-                    {"pbrcheck:faces", kFaceOrder}};
-    write("irradiance.exr", cubeLevelImage(bake.env, bake.layout.irradiance, 0), o);
-  }
-  json timings = json::object();
-  for (const auto& t : bake.timings) timings[t.stage] = t.ms;
-  const json doc{
-      {"tool", "pbrcheck bake"},
-      {"pbrcheck", std::string(reports::kPbrcheckVersion) + " (" + reports::kPbrcheckCommit + ")"},
-      {"source", source},
-      {"source_image",
-       {{"width", source_image.width},
-        {"height", source_image.height},
-        {"pixel_sha1", pixelHash(source_image)}}},
-      {"gpu",
-       {{"renderer", gpu.renderer},
-        {"vendor", gpu.vendor},
-        {"version", gpu.version},
-        {"platform", gpu.platform}}},
-      {"params", bakeParamsJson(p)},
-      {"images", images},
-      {"timing_ms", timings}};
-  writeFileAtomic(dir / "bake.json", doc.dump(2) + "\n");
-  written.push_back(dir / "bake.json");
-  return written;
+Image cubeCrossImage(const ref::EnvTexels& env, const ref::PyramidLayout& p, int level) {
+  return stackedToCross(cubeLevelImage(env, p, level));
+}
+
+ExrWriteOptions dfgExrOptions(const BakeParams& p, bool float32) {
+  ExrWriteOptions o;
+  o.half = !float32;
+  o.channel_names = {"R", "G"};
+  const bool ms = p.dfg_form == ref::DfgForm::kMultiscatter;
+  o.attributes = {
+      {"pbrcheck:x_axis", "NoV = (x + 0.5) / width"},
+      {"pbrcheck:y_axis",
+       "perceptual roughness = (y + 0.5) / height; row 0 (the top) is the smoothest"},
+      {"pbrcheck:channels", ms ? "R = B, G = A + B (Filament's multiscatter form): specular = "
+                                 "mix(R, G, f0)"
+                               : "R = A, G = B: specular = f0 R + G (Karis 2013)"},
+      {"pbrcheck:geometry", name(p.dfg_geometry)},
+      {"pbrcheck:samples", std::to_string(p.dfg_samples)}};
+  return o;
+}
+
+ExrWriteOptions prefilteredExrOptions(const BakeParams& p, int level) {
+  ExrWriteOptions o;
+  o.half = false;
+  o.envmap = "cube";
+  o.attributes = {{"pbrcheck:level", std::to_string(level)},
+                  {"pbrcheck:roughness", str(p.levelRoughness(level))},
+                  {"pbrcheck:lod_mapping", name(p.lod_mapping)},
+                  {"pbrcheck:faces", kFaceOrder}};
+  return o;
+}
+
+ExrWriteOptions irradianceExrOptions() {
+  ExrWriteOptions o;
+  o.half = false;
+  o.envmap = "cube";
+  o.attributes = {{"pbrcheck:irradiance", "E / pi (Lambert shading is diffuse_color * value)"},
+                  {"pbrcheck:faces", kFaceOrder}};
+  return o;
+}
+
+std::string environmentStem(const std::string& spec) {
+  std::string s = std::filesystem::path(spec).stem().string();
+  if (spec.rfind("builtin:", 0) == 0) s = "builtin_" + spec.substr(8);
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+  return s;
 }
 
 }  // namespace pbrcheck::ibl

@@ -1,7 +1,5 @@
-// The files of `pbrcheck bake`: EXR images of the DFG table, of every prefiltered level and of
-// the irradiance cube, and bake.json with every parameter and each image's pixel hash, so that a
-// bake can be reproduced and compared. Every file is written through a temporary file renamed
-// into place.
+// The images of `pbrcheck bake` (the DFG table, every prefiltered level, the irradiance cube) and
+// the parameters that reproduce them; check/bake_stage.h makes the bake's result of them.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,28 +8,29 @@
 #include <string>
 #include <vector>
 
-#include "gpu/context.h"
 #include "ibl/bake.h"
 #include "io/image_io.h"
 
 namespace pbrcheck::ibl {
 
-struct BakeOutputOptions {
-  bool float32 = false;  // the DFG table in 32-bit float too (cubes are always 32-bit: a sun
-                         // exceeds half's 65504)
-};
+// The images of a bake, as they are written: the DFG table (x = NoV, y = roughness, 2 channels),
+// a cube level as a vertical strip of its six faces, and a cube level as a horizontal cross
+// (+Y above +Z; -X, +Z, +X, -Z across; -Y below; faces as OpenGL samples them, row j = 0 at the
+// top; the empty cells 0), for looking at.
+Image dfgImage(const BakeResult& bake);
+Image cubeLevelImage(const ref::EnvTexels& env, const ref::PyramidLayout& p, int level);
+Image cubeCrossImage(const ref::EnvTexels& env, const ref::PyramidLayout& p, int level);
+Image stackedToCross(const Image& stacked);  // a strip of six faces as the cross
 
-// The images of a bake, as they are written.
-Image dfgImage(const BakeResult& bake);  // x = NoV, y = roughness, 2 channels
-Image cubeLevelImage(const ref::EnvTexels& env, const ref::PyramidLayout& p, int level);  // strip
+// How each image of `pbrcheck bake` is written: its EXR attributes say its axes and channels.
+ExrWriteOptions dfgExrOptions(const BakeParams& params, bool float32);
+ExrWriteOptions prefilteredExrOptions(const BakeParams& params, int level);
+ExrWriteOptions irradianceExrOptions();
 
 nlohmann::json bakeParamsJson(const BakeParams& params);
 
-// Writes dfg.exr, prefiltered_<level>.exr, irradiance.exr and bake.json into `dir` (created if
-// missing); returns the paths written.
-std::vector<std::filesystem::path> writeBake(const std::filesystem::path& dir,
-                                             const BakeResult& bake, const std::string& source,
-                                             const Image& source_image, const gpu::GpuInfo& gpu,
-                                             const BakeOutputOptions& options);
+// "builtin:sky" -> "builtin_sky", "/x/rooitou_park_1k.hdr" -> "rooitou_park_1k": an environment
+// spec as part of a file name.
+std::string environmentStem(const std::string& spec);
 
 }  // namespace pbrcheck::ibl

@@ -7,6 +7,7 @@
 
 #include "support/assets.h"
 #include "support/fixtures.h"
+#include "support/results.h"
 #include "support/run_command.h"
 
 namespace pbrcheck {
@@ -24,10 +25,15 @@ TEST_F(BakeCli, WritesEveryLevelTheTableTheIrradianceAndBakeJson) {
   for (const char* f :
        {"dfg.exr", "prefiltered_0.exr", "prefiltered_4.exr", "irradiance.exr", "bake.json"})
     EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f)) << f;
-  const auto j = nlohmann::json::parse(test::slurp(path("out/bake.json")));
-  EXPECT_EQ(j["params"]["size"].get<int>(), 32);
-  EXPECT_EQ(j["params"]["level_roughness"].size(), 5u);
-  EXPECT_FALSE(j["images"]["dfg.exr"]["pixel_sha1"].get<std::string>().empty());
+  const auto doc = test::readResult(path("out/bake.json"));
+  const check::StageResult* bake = doc.stage("bake");
+  ASSERT_NE(bake, nullptr);
+  EXPECT_EQ(bake->parameters["bake"]["size"].get<int>(), 32);
+  EXPECT_EQ(bake->parameters["bake"]["level_roughness"].size(), 5u);
+  ASSERT_NE(bake->image("dfg"), nullptr);
+  EXPECT_EQ(bake->image("dfg")->file, "dfg.exr");
+  EXPECT_FALSE(bake->image("dfg")->pixel_sha1.empty());
+  EXPECT_EQ(bake->images.size(), 7u) << "dfg, five levels, irradiance";
   // The table's axes are stated in the file.
   auto in = OIIO::ImageInput::open(path("out/dfg.exr"));
   ASSERT_TRUE(in);
@@ -43,8 +49,8 @@ TEST_F(BakeCli, TwoBakesGiveIdenticalPixels) {
   ASSERT_EQ(runPbrcheck("bake builtin:sky -o " + path("b") + kSmall + " --quiet").exit_code, 0);
   const auto a = nlohmann::json::parse(test::slurp(path("a/bake.json")));
   const auto b = nlohmann::json::parse(test::slurp(path("b/bake.json")));
-  EXPECT_EQ(a["images"], b["images"]);
-  EXPECT_EQ(a["params"], b["params"]);
+  EXPECT_EQ(a["stages"][0]["images"], b["stages"][0]["images"]);
+  EXPECT_EQ(a["stages"][0]["parameters"], b["stages"][0]["parameters"]);
 }
 
 // A baked level is an environment again (a six-face strip).
@@ -80,8 +86,8 @@ TEST_F(BakeCli, RealHdrEnvironment) {
   PBRCHECK_REQUIRE_ASSET(hdr, "env/rooitou_park_1k.hdr");
   const auto r = runPbrcheck("bake " + hdr.string() + " -o " + path("out") + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(test::slurp(path("out/bake.json")));
-  EXPECT_EQ(j["source_image"]["width"].get<int>(), 1024);
+  const auto doc = test::readResult(path("out/bake.json"));
+  EXPECT_EQ(doc.stage("bake")->parameters["source_image"]["width"].get<int>(), 1024);
 }
 
 }  // namespace

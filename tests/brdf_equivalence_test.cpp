@@ -15,9 +15,10 @@ TEST_F(BrdfEquivalence, ShippedShaderPassesEveryTermOnTheDefaultSweep) {
   const SweepSpec sweep = defaultSweep();
   ASSERT_GE(sweep.count, 100000) << "the issue asks for at least 1e5 configurations a term";
   BrdfKernel kernel(shippedBrdf());
-  const BrdfComparison result = checkBrdf(kernel, sweep, {});
-  ASSERT_EQ(result.terms.size(), 10u);
-  for (const auto& t : result.terms) {
+  const std::vector<Row> rows = checkBrdf(kernel, sweep, {});
+  ASSERT_EQ(rows.size(), brdfTerms().size()) << "the shipped shader defines every row";
+  for (const auto& row : rows) {
+    const TermStats& t = row.stats;
     SCOPED_TRACE(t.term);
     EXPECT_TRUE(t.pass()) << t.failures << " values beyond tolerance, worst ratio "
                           << t.max_bound_ratio;
@@ -28,7 +29,10 @@ TEST_F(BrdfEquivalence, ShippedShaderPassesEveryTermOnTheDefaultSweep) {
     // unbounded (a light within float error of the horizon, in the end-to-end radiance only).
     EXPECT_LT(t.unbounded, t.values / 10);
   }
-  EXPECT_EQ(result.find("D")->samples, sweep.count);
+  StageResult stage;
+  stage.rows = rows;
+  EXPECT_EQ(stage.row("D_GGX")->stats.samples, sweep.count);
+  EXPECT_TRUE(stage.pass());
   EXPECT_TRUE(context().takeDebugMessages().size() < 1000);
 }
 
@@ -39,11 +43,13 @@ TEST_F(BrdfEquivalence, Deterministic) {
   BrdfKernel kernel(shippedBrdf());
   const auto a = checkBrdf(kernel, sweep, {}, 4096);
   const auto b = checkBrdf(kernel, sweep, {}, 20000);  // other batches, same statistics
-  for (size_t i = 0; i < a.terms.size(); ++i) {
-    EXPECT_EQ(a.terms[i].max_relative, b.terms[i].max_relative);
-    EXPECT_EQ(a.terms[i].p99_relative, b.terms[i].p99_relative);
-    EXPECT_EQ(a.terms[i].max_bound_ratio, b.terms[i].max_bound_ratio);
-    EXPECT_EQ(a.terms[i].worst.sample, b.terms[i].worst.sample);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].stats.max_relative, b[i].stats.max_relative);
+    EXPECT_EQ(a[i].stats.p99_relative, b[i].stats.p99_relative);
+    EXPECT_EQ(a[i].stats.max_bound_ratio, b[i].stats.max_bound_ratio);
+    EXPECT_EQ(a[i].stats.worst.sample, b[i].stats.worst.sample);
+    EXPECT_EQ(a[i].where, b[i].where);
   }
 }
 
@@ -55,10 +61,14 @@ TEST_F(BrdfEquivalence, UserShaderIsCheckedAgainstTheModelItClaims) {
       userBrdf(std::string(PBRCHECK_SOURCE_DIR) + "/tests/data/brdf/filament_style.glsl"));
   ref::BrdfModel correlated;
   correlated.geometry = ref::GeometryModel::kSmithGgxHeightCorrelated;
-  EXPECT_TRUE(checkBrdf(kernel, sweep, correlated).pass());
-  const auto against_default = checkBrdf(kernel, sweep, {});
-  EXPECT_FALSE(against_default.pass());
-  EXPECT_FALSE(against_default.find("G")->pass());
+  StageResult correlated_result, default_result;
+  correlated_result.rows = checkBrdf(kernel, sweep, correlated);
+  default_result.rows = checkBrdf(kernel, sweep, {});
+  EXPECT_TRUE(correlated_result.pass());
+  EXPECT_FALSE(default_result.pass());
+  EXPECT_FALSE(default_result.row("G_Smith")->pass());
+  EXPECT_EQ(default_result.row("F_Schlick(f90)"), nullptr)
+      << "an optional row is left out where the shader does not define it";
 }
 
 TEST(BrdfEntryPoints, MissingOnesAreNamed) {

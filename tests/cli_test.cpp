@@ -6,8 +6,11 @@
 
 #include <filesystem>
 
+#include "check/brdf_stage.h"
+#include "check/brdf_terms.h"
 #include "check/sweep.h"
 #include "support/fixtures.h"
+#include "support/results.h"
 #include "support/run_command.h"
 
 namespace pbrcheck {
@@ -31,20 +34,26 @@ TEST_F(Cli, ValidatePassesAndPrintsTheTable) {
   const auto r = runPbrcheck("validate" + kFast);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("GPU: "), std::string::npos);
-  for (const char* term : {"vectors", "D ", "G ", "F ", "specular", "diffuse", "radiance"})
-    EXPECT_NE(r.out.find(term), std::string::npos) << term;
-  EXPECT_NE(r.out.find("Worst value of each term"), std::string::npos);
+  for (const char* row : {"computeSceneVectors", "D_GGX ", "G_Smith ", "F_Schlick ", "specularBRDF",
+                          "diffuseBRDF", "shadePointLight"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row;
+  EXPECT_NE(r.out.find("Worst value of each row"), std::string::npos);
   EXPECT_NE(r.out.find("validate: PASS"), std::string::npos);
 }
 
 TEST_F(Cli, JsonResultIsWrittenWhole) {
   const auto r = runPbrcheck("validate" + kFast + " --json " + path("result.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(test::slurp(path("result.json")));
-  EXPECT_TRUE(j["pass"].get<bool>());
-  EXPECT_EQ(j["terms"].size(), 10u);
-  EXPECT_EQ(j["sweep"]["count"].get<int>(), 20000);
-  EXPECT_FALSE(j["gpu"]["renderer"].get<std::string>().empty());
+  const auto doc = test::readResult(path("result.json"));
+  EXPECT_TRUE(doc.pass());
+  ASSERT_EQ(doc.stages.size(), 1u) << "--no-ibl --no-frame: the BRDF stage alone";
+  const auto& brdf = doc.stages[0];
+  EXPECT_EQ(brdf.id, "brdf");
+  EXPECT_EQ(brdf.rows.size(), check::brdfTerms().size());
+  EXPECT_EQ(brdf.parameters["sweep"]["count"].get<int>(), 20000);
+  EXPECT_FALSE(doc.provenance.gpu.renderer.empty());
+  EXPECT_FALSE(doc.provenance.invocation.command.empty());
+  EXPECT_TRUE(brdf.images.empty()) << "--json writes no images";
   EXPECT_EQ(filesIn(), 1u) << "no temporary file left behind";
 }
 
@@ -52,19 +61,25 @@ TEST_F(Cli, JsonResultIsWrittenWhole) {
 TEST_F(Cli, ValidateChecksAWholeFrame) {
   const auto r = runPbrcheck("validate --count 20000 --no-ibl --json " + path("result.json"));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("Pixel check ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("== Frame: every pixel against the reference =="), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("frame "), std::string::npos) << r.out;
-  const auto j = nlohmann::json::parse(test::slurp(path("result.json")));
-  ASSERT_TRUE(j.contains("frame"));
-  EXPECT_TRUE(j["frame"]["pass"].get<bool>());
-  EXPECT_EQ(j["frame"]["check"]["rows"].size(), 8u);
-  EXPECT_EQ(j["frame"]["check"]["pixels"].get<int>(), 192 * 108);
+  const auto doc = test::readResult(path("result.json"));
+  const check::StageResult* frame = doc.stage("frame");
+  ASSERT_NE(frame, nullptr);
+  EXPECT_TRUE(frame->pass());
+  EXPECT_EQ(frame->rows.size(), 8u);
+  EXPECT_EQ(frame->parameters["pixels"].get<int>(), 192 * 108);
 }
 
 TEST_F(Cli, MutantsAreAllCaught) {
   const auto r = runPbrcheck("validate --mutants" + kFast);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("Mutation score: 23/23 caught"), std::string::npos) << r.out;
+  const std::string score =
+      "Mutation score: " +
+      std::to_string(check::loadMutants(check::shippedMutantsFile()).mutants.size());
+  EXPECT_NE(r.out.find(score + "/"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("25/25 mutants caught"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("SURVIVED"), std::string::npos);
 }
 

@@ -94,7 +94,8 @@ TEST_F(CrashSafety, KilledBakeLeavesEveryFileOldOrNewAndNothingElse) {
       // bake.json holds timings: complete means it parses and names the new sample count.
       const bool is_new = name == "bake.json"
                               ? nlohmann::json::accept(bytes) &&
-                                    nlohmann::json::parse(bytes)["params"]["samples"] == 512
+                                    nlohmann::json::parse(
+                                        bytes)["stages"][0]["parameters"]["bake"]["samples"] == 512
                               : bytes == new_files.at(name);
       EXPECT_TRUE(is_old || is_new) << name << " is neither the old file nor a complete new one, "
                                     << "at " << ms << " ms";

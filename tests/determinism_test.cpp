@@ -23,7 +23,7 @@ using test::slurp;
 // The keys whose values differ between runs by nature: wall times and when and how it ran.
 json withoutRunFacts(json j) {
   if (j.is_object()) {
-    for (const char* key : {"timing_seconds", "timing_ms", "date", "command", "bake_ms"})
+    for (const char* key : {"timing", "timing_seconds", "timing_ms", "date", "command"})
       j.erase(key);
     for (auto& [k, v] : j.items()) v = withoutRunFacts(v);
   } else if (j.is_array()) {

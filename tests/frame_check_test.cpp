@@ -4,7 +4,7 @@
 // frame_mutation_test.)
 #include <gtest/gtest.h>
 
-#include "check/frame_validation.h"
+#include "check/frame_stage.h"
 #include "scene/scene.h"
 #include "support/assets.h"
 #include "support/fixtures.h"
@@ -17,8 +17,7 @@ class FrameCheck : public test::GpuSuite {};
 void expectPasses(const FrameComparison& c) {
   for (const auto& r : c.rows)
     EXPECT_TRUE(r.stats.pass()) << r.stats.term << ": " << r.stats.failures << " failures, worst "
-                                << r.stats.max_bound_ratio << " x its tolerance at "
-                                << r.worst_where;
+                                << r.stats.max_bound_ratio << " x its tolerance at " << r.where;
 }
 
 // Every stage of the pixel model has its row, and every row passes on the shipped shaders.
@@ -27,16 +26,16 @@ TEST_F(FrameCheck, ShippedShadersPassEveryRow) {
   render::Renderer renderer(s, frameCheckRendererOptions());
   const FrameComparison c = checkFrame(renderer.renderRecorded(), renderer);
   expectPasses(c);
-  for (const char* row :
-       {"position", "material", "normal", "direct", "ibl", "color", "skybox", "display"})
+  for (const char* row : {"position", "setupMaterial", "perturbNormal", "shadePointLight",
+                          "computeIBL", "combineLighting", "skybox", "displayColor"})
     EXPECT_NE(c.find(row), nullptr) << row;
   // The sphere covers part of the frame and the skybox the rest; every pixel is displayed.
   EXPECT_EQ(c.pixels, int64_t{s.width} * s.height);
   EXPECT_GT(c.background, 0);
   EXPECT_LT(c.background, c.pixels * 9 / 10);
-  EXPECT_EQ(c.find("display")->stats.values, 3 * c.pixels);
+  EXPECT_EQ(c.find("displayColor")->stats.values, 3 * c.pixels);
   EXPECT_EQ(c.find("skybox")->stats.values, 6 * c.background);
-  EXPECT_EQ(c.find("color")->stats.values, 4 * (c.pixels - c.background));
+  EXPECT_EQ(c.find("combineLighting")->stats.values, 4 * (c.pixels - c.background));
 }
 
 // The error image has one value per pixel, each the worst error over the rows in units of its

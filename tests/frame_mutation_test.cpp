@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "check/frame_validation.h"
+#include "check/frame_stage.h"
 #include "support/fixtures.h"
 
 namespace pbrcheck::check {

@@ -4,7 +4,7 @@
 
 #include "check/ibl_accuracy.h"
 #include "check/ibl_check.h"
-#include "check/ibl_validation.h"
+#include "check/ibl_stage.h"
 #include "ibl/environments.h"
 #include "reference/environment_integrals.h"
 #include "support/fixtures.h"
@@ -47,7 +47,7 @@ TEST(SplitSum, ExactInTheFurnaceUpToTheQuadrature) {
 // With energy compensation a white metal in the white furnace reflects exactly what it receives;
 // without it, the GPU returns the single-scattering albedo E(mu) of the quadrature.
 TEST_F(IblAccuracy, FurnaceCompensationRestoresOne) {
-  ibl::Baker baker(IblValidationOptions::smallBake());
+  ibl::Baker baker(IblStageOptions::smallBake());
   const auto white = baker.bake(ibl::builtinEnvironment("white", 256, 128));
   IblLookupKernel kernel;
   const auto t = loadAccuracyThresholds();

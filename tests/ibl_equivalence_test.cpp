@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "check/ibl_check.h"
-#include "check/ibl_validation.h"
+#include "check/ibl_stage.h"
 #include "check/sweep.h"
 #include "ibl/bake.h"
 #include "ibl/environments.h"
@@ -16,7 +16,7 @@ class IblEquivalence : public test::GpuSuite, public ::testing::WithParamInterfa
 
 TEST_P(IblEquivalence, EveryStageAndLookupPasses) {
   const Image env = ibl::loadEnvironment(GetParam());
-  ibl::Baker baker(IblValidationOptions::smallBake());
+  ibl::Baker baker(IblStageOptions::smallBake());
   const ibl::BakeResult bake = baker.bake(env);
   IblLookupKernel lookups;
   const auto samples = generateSamples(defaultSweep(), 0, 20000);
@@ -24,10 +24,10 @@ TEST_P(IblEquivalence, EveryStageAndLookupPasses) {
     const auto b = compareBake(bake, {});
     const auto l =
         compareLookups(samples, lookups.run(samples, bake, baker, energy), bake, energy, {});
-    for (const auto* c : {&b, &l})
-      for (const auto& row : c->rows) {
-        EXPECT_TRUE(row.stats.pass()) << row.stats.term << ": " << row.stats.failures
-                                      << " failures, worst at " << row.worst_where;
+    for (const auto* rows : {&b.rows, &l})
+      for (const auto& row : *rows) {
+        EXPECT_TRUE(row.stats.pass())
+            << row.stats.term << ": " << row.stats.failures << " failures, worst at " << row.where;
         EXPECT_EQ(row.stats.gpu_nan + row.stats.gpu_inf, 0) << row.stats.term;
         EXPECT_LT(row.stats.unbounded, row.stats.values / 100 + 3) << row.stats.term;
       }
@@ -42,7 +42,7 @@ using IblBake = test::GpuSuite;
 
 // Under uniform radiance every prefiltered level and the irradiance (E / pi) are 1.
 TEST_F(IblBake, WhiteFurnaceStaysOne) {
-  ibl::Baker baker(IblValidationOptions::smallBake());
+  ibl::Baker baker(IblStageOptions::smallBake());
   const auto bake = baker.bake(ibl::builtinEnvironment("white", 256, 128));
   const auto& L = bake.layout;
   for (int level = 0; level < L.prefiltered.levels; ++level)
@@ -61,7 +61,7 @@ TEST_F(IblBake, WhiteFurnaceStaysOne) {
 // Roughness 0 reads level 0 exactly: it is the source's level 0, bit for bit, and a lookup at
 // roughness 0 has lod 0.
 TEST_F(IblBake, RoughnessZeroIsTheSourceItself) {
-  ibl::Baker baker(IblValidationOptions::smallBake());
+  ibl::Baker baker(IblStageOptions::smallBake());
   const auto bake = baker.bake(ibl::builtinEnvironment("sky", 256, 128));
   const auto& L = bake.layout;
   const int64_t n = L.source.levelOffset(1) - L.source.levelOffset(0);
@@ -77,7 +77,7 @@ TEST_F(IblBake, RoughnessZeroIsTheSourceItself) {
 // Blur grows with the level: the sun's peak falls and the darkest texel rises, level by level.
 TEST_F(IblBake, BlurGrowsWithLevel) {
   for (auto mapping : {ref::LodMapping::kLinear, ref::LodMapping::kFilament}) {
-    auto params = IblValidationOptions::smallBake();
+    auto params = IblStageOptions::smallBake();
     params.lod_mapping = mapping;
     ibl::Baker baker(params);
     const auto bake = baker.bake(ibl::builtinEnvironment("sky", 512, 256));

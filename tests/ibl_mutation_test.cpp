@@ -1,7 +1,7 @@
 // The IBL checks prove they catch bugs: each seeded bug of ibl/mutants.json fails them.
 #include <gtest/gtest.h>
 
-#include "check/ibl_validation.h"
+#include "check/ibl_stage.h"
 #include "check/sweep.h"
 #include "ibl/environments.h"
 #include "io/files.h"
@@ -32,7 +32,7 @@ TEST_P(IblMutant, IsCaught) {
   static const Image env = ibl::loadEnvironment("builtin:sky");
   static const auto samples = generateSamples(defaultSweep(), 0, 20000);
   const auto& m = iblMutants().mutants.at(GetParam());
-  const auto out = runIblMutant(m, env, IblValidationOptions::smallBake(), samples, cache(), {});
+  const auto out = runIblMutant(m, env, IblStageOptions::smallBake(), samples, cache(), {});
   EXPECT_TRUE(out.compiled) << out.compile_log;
   EXPECT_TRUE(out.caught) << m.id << " (" << m.description << ") survived";
   EXPECT_GT(out.max_bound_ratio, 10.0) << m.id << " is caught only narrowly";

@@ -2,7 +2,11 @@
 // seeded bug of brdf/mutants.json fails, one test per mutant.
 #include <gtest/gtest.h>
 
-#include "check/mutation.h"
+#include <map>
+#include <set>
+
+#include "check/brdf_stage.h"
+#include "check/brdf_terms.h"
 #include "check/sweep.h"
 #include "support/fixtures.h"
 
@@ -24,11 +28,33 @@ TEST(MutantSet, AtLeastTwelveMutantsEachApplyingExactlyOnce) {
   }
 }
 
-class Mutant : public test::GpuSuite, public ::testing::WithParamInterface<size_t> {};
+// Each mutant's outcome over the default sweep, computed once for the suite.
+class Mutant : public test::GpuSuite, public ::testing::WithParamInterface<size_t> {
+ protected:
+  static const MutantOutcome& outcome(size_t k) {
+    static std::map<size_t, MutantOutcome> outcomes;
+    auto it = outcomes.find(k);
+    if (it == outcomes.end())
+      it = outcomes
+               .emplace(
+                   k, runMutant(shippedBrdf(), shippedMutants().mutants.at(k), defaultSweep(), {}))
+               .first;
+    return it->second;
+  }
+};
+
+// Every row of the table catches a bug of its own: forgetting a new row's mutants fails here.
+TEST_F(Mutant, EveryRowCatchesAMutant) {
+  std::set<std::string> caught;
+  for (size_t k = 0; k < shippedMutants().mutants.size(); ++k)
+    for (const auto& row : outcome(k).caught_by) caught.insert(row);
+  for (const auto& t : brdfTerms())
+    EXPECT_TRUE(caught.count(t.name)) << t.name << " catches no mutant";
+}
 
 TEST_P(Mutant, IsCaught) {
   const auto& m = shippedMutants().mutants.at(GetParam());
-  const MutantOutcome out = runMutant(shippedBrdf(), m, defaultSweep(), {});
+  const MutantOutcome& out = outcome(GetParam());
   EXPECT_TRUE(out.compiled) << out.compile_log;
   EXPECT_TRUE(out.caught) << m.id << " (" << m.description << ") survived the default sweep";
   EXPECT_GT(out.max_bound_ratio, 10.0) << m.id << " is caught only narrowly";

@@ -10,6 +10,7 @@
 
 #include "support/assets.h"
 #include "support/fixtures.h"
+#include "support/results.h"
 #include "support/run_command.h"
 
 namespace pbrcheck {
@@ -24,8 +25,15 @@ class RenderCli : public test::TempDirTest {
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
   }
+  // The render stage's parameters (the scene, the draws) and images, as render.json holds them.
   nlohmann::json renderJson(const std::string& out) const {
-    return nlohmann::json::parse(test::slurp(dir_ / out / "render.json"));
+    const auto doc = test::readResult(dir_ / out / "render.json");
+    EXPECT_EQ(doc.tool, "pbrcheck render");
+    const auto j = nlohmann::json::parse(test::slurp(dir_ / out / "render.json"));
+    nlohmann::json stage = j["stages"][0]["parameters"];
+    for (const auto& im : j["stages"][0]["images"])
+      stage["images"][im["file"].get<std::string>()] = im;
+    return stage;
   }
 };
 
@@ -75,9 +83,12 @@ TEST_F(RenderCli, CheckPassesAndWritesTheErrorImage) {
   const auto r = runPbrcheck("render --check -o " + path("out") + kSmall);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("Pixel check"), std::string::npos);
-  const auto j = nlohmann::json::parse(test::slurp(path("out/check.json")));
-  EXPECT_TRUE(j["pass"].get<bool>());
-  EXPECT_EQ(j["pixels"].get<int>(), 160 * 90);
+  const auto doc = test::readResult(path("out/check.json"));
+  EXPECT_TRUE(doc.pass());
+  ASSERT_EQ(doc.stages.size(), 1u);
+  EXPECT_EQ(doc.stages[0].id, "render-check");
+  EXPECT_EQ(doc.stages[0].parameters["pixels"].get<int>(), 160 * 90);
+  EXPECT_EQ(doc.stages[0].rows.size(), 8u);
   for (const char* f : {"error.exr", "error.png"}) EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
 }
 

@@ -79,10 +79,10 @@ TEST_F(Report, OneResultSetHasEverySectionAndEveryImage) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find((out / "index.html").string()), std::string::npos) << r.out;
   const std::string html = slurp(out / "index.html");
-  for (const char* id : {"summary", "brdf", "ibl", "frames", "bench", "reproduce"})
+  for (const char* id : {"summary", "equivalence", "ibl", "frames", "bench", "reproduce"})
     EXPECT_NE(html.find(std::string("<section id=\"") + id + "\""), std::string::npos) << id;
   // The summary first, with the GPU strings, the commit and the command that made the results.
-  EXPECT_LT(html.find("id=\"summary\""), html.find("id=\"brdf\""));
+  EXPECT_LT(html.find("id=\"summary\""), html.find("id=\"equivalence\""));
   EXPECT_NE(html.find("llvmpipe"), std::string::npos);
   EXPECT_NE(html.find("pbrcheck validate --quiet --out"), std::string::npos);
   EXPECT_NE(html.find("Every one of the"), std::string::npos);
@@ -123,11 +123,11 @@ TEST_F(Report, TwoResultSetsListTheChangedVerdictsFirst) {
   EXPECT_LT(changed, every);
   // F (the bug's term) is among the changed ones: pass in A, FAIL in B.
   const std::string changed_table = html.substr(changed, every - changed);
-  EXPECT_NE(changed_table.find("<td>F</td><td class=\"pass\">pass</td>"), std::string::npos)
+  EXPECT_NE(changed_table.find("<td>F_Schlick</td><td class=\"pass\">pass</td>"), std::string::npos)
       << changed_table.substr(0, 2000);
   EXPECT_NE(changed_table.find("FAIL"), std::string::npos);
   // B ran no IBL and no frame: those checks are of one run only, not changed verdicts.
-  EXPECT_EQ(changed_table.find("IBL"), std::string::npos);
+  EXPECT_EQ(changed_table.find("Image-based lighting"), std::string::npos);
   EXPECT_NE(html.find("Checks of one run only"), std::string::npos);
   // The timings side by side with their deltas, coloured the way compare.py colours them.
   EXPECT_NE(html.find("B against A"), std::string::npos);

@@ -246,7 +246,7 @@ TEST_F(ViewerTest, ValidatePassesAndCatchesAMutant) {
   const auto first = r.out.find("validate: pass");
   ASSERT_NE(first, std::string::npos) << r.out;
   EXPECT_NE(r.out.find("validate: FAIL", first), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("direct "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("shadePointLight "), std::string::npos) << r.out;
   // The failing pixels are yellow in the heat map (inferno at the top: R and G high, B low).
   const Image fail = read("fail.png");
   const int cx = kPanel + 160, cy = 90;

@@ -28,8 +28,8 @@
 #include <sstream>
 
 #include "check/frame_check.h"
-#include "check/frame_validation.h"
-#include "check/mutation.h"
+#include "check/frame_stage.h"
+#include "check/mutant.h"
 #include "gpu/gl_faults.h"
 #include "gpu/program.h"
 #include "ibl/environments.h"

@@ -5,17 +5,7 @@ layout(local_size_x = 64) in;
 
 #include "brdf/brdf.glsl"
 #include "ibl/ibl.glsl"
-
-struct Sample {
-  vec4 N;
-  vec4 V;
-  vec4 L;
-  vec4 color_roughness;
-  vec4 material;
-  vec4 P;
-  vec4 light_position_range;
-  vec4 light_color_intensity;
-};
+#include "check/kernels/sample.glsl"
 
 struct Result {
   vec4 R_NoV;        // the scene vectors the lookups use: R (xyz), NoV
@@ -32,17 +22,10 @@ uniform uint u_count;
 uniform IblEnvironment u_ibl;
 
 void main() {
-  uint i = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x +
-           gl_GlobalInvocationID.x;
+  uint i = sampleIndex();
   if (i >= u_count) return;
   Sample s = samples[i];
-  MatProps mat;
-  mat.metalness = s.material.x;
-  mat.ambient_occlusion = s.material.y;
-  mat.opacity = s.material.z;
-  mat.roughness = s.color_roughness.w;
-  mat.emissive = vec3(0.0);
-  mat.color = s.color_roughness.rgb;
+  MatProps mat = sampleMaterial(s);
   SceneVectors sv = computeSceneVectors(s.N.xyz, s.V.xyz, s.L.xyz);
   Result r;
   r.R_NoV = vec4(sv.R, sv.NoV);

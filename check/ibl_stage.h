@@ -1,21 +1,25 @@
-// What `pbrcheck validate` runs for image-based lighting: the equivalence checks of the bake and
-// of the shading-time lookups on each environment, the accuracy measurements against ground
-// truth (with their regression thresholds), the white furnace, and the IBL mutants.
+// The IBL stage of `pbrcheck validate`: the equivalence of the bake and of the shading-time
+// lookups on each environment (rows grouped "bake: ENV" and "lookups: ENV"), the accuracy of the
+// shipped bake against ground truth (measurements with the thresholds of
+// ibl/accuracy_thresholds.json: the bake's own, the split sum, the white furnace, the DFG
+// table's oracles), and the IBL mutants (ibl/mutants.json).
 #pragma once
 
-#include <functional>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "check/brdf_sample.h"
 #include "check/ibl_accuracy.h"
 #include "check/ibl_check.h"
-#include "check/mutation.h"
+#include "check/mutant.h"
+#include "check/stage.h"
 #include "ibl/bake.h"
+#include "util/progress.h"
 
 namespace pbrcheck::check {
 
-struct IblValidationOptions {
+struct IblStageOptions {
   // Equivalence runs at a size the double reference (with its fp32 bounds) checks in seconds;
   // the estimators and the sample count are the shipped ones.
   ibl::BakeParams equivalence_bake = smallBake();
@@ -32,37 +36,11 @@ struct IblValidationOptions {
   static ibl::BakeParams smallBake();
 };
 
-struct IblEquivalence {
-  std::string environment;
-  IblComparison bake, lookups, lookups_compensated;
-  double bake_ms = 0.0;
-  ibl::BakeResult result;  // the GPU's bake that was checked (for the report's images)
-};
-
-struct AccuracyCheck {
-  std::string name;  // e.g. "irradiance max relative error (builtin:sky)"
-  double value = 0.0, threshold = 0.0;
-  bool pass() const { return value <= threshold; }
-};
-
-struct IblValidation {
-  ibl::BakeParams equivalence_bake, accuracy_bake;
-  std::vector<IblEquivalence> equivalence;
-  std::vector<BakeAccuracy> accuracy;
-  std::vector<SplitSumEntry> split_sum;
-  std::vector<FurnaceEntry> furnace;
-  std::vector<AccuracyCheck> accuracy_checks;
-  std::vector<MutantOutcome> mutants;
-  double seconds = 0.0, seconds_mutants = 0.0;
-
-  bool equivalencePass() const;
-  bool accuracyPass() const;
-  bool pass() const;
-};
-
-// `progress(message)` is told what runs next when given.
-IblValidation validateIbl(const IblValidationOptions& options, const ref::BrdfModel& model,
-                          const std::function<void(const std::string&)>& progress = {});
+// id "ibl". Its images: the first equivalence environment's DFG table (dfg_gpu, dfg_reference,
+// dfg_error) and every environment's prefiltered levels as cube crosses
+// (prefiltered_ENV_Ln); its tables: split_sum and furnace.
+StageResult runIblStage(const IblStageOptions& options, const ref::BrdfModel& model,
+                        util::Progress& progress);
 
 std::filesystem::path shippedIblMutantsFile();  // ibl/mutants.json
 

@@ -1,6 +1,4 @@
-#include "check/mutation.h"
-
-#include <optional>
+#include "check/mutant.h"
 
 #include "gpu/shader_library.h"
 #include "io/error.h"
@@ -8,8 +6,6 @@
 #include "io/json_reader.h"
 
 namespace pbrcheck::check {
-
-std::filesystem::path shippedMutantsFile() { return gpu::shaderRoot() / "brdf/mutants.json"; }
 
 MutantSet loadMutants(const std::filesystem::path& file) {
   const auto j = parseJsonFile(file);
@@ -31,7 +27,7 @@ MutantSet loadMutants(const std::filesystem::path& file) {
   return set;
 }
 
-BrdfUnderTest applyMutant(const BrdfUnderTest& base, const Mutant& mutant) {
+gpu::SourceOverride applyMutant(const gpu::SourceOverride& base, const Mutant& mutant) {
   size_t count = 0, at = std::string::npos;
   for (size_t p = base.text.find(mutant.find); p != std::string::npos;
        p = base.text.find(mutant.find, p + 1)) {
@@ -41,7 +37,7 @@ BrdfUnderTest applyMutant(const BrdfUnderTest& base, const Mutant& mutant) {
     throw InputError(base.display_name + ": mutant \"" + mutant.id +
                      "\" expects its text to occur once, found " + std::to_string(count) +
                      " times: \"" + mutant.find + "\"");
-  BrdfUnderTest m = base;
+  gpu::SourceOverride m = base;
   m.text.replace(at, mutant.find.size(), mutant.replace);
   m.display_name = base.display_name + " [mutant " + mutant.id + "]";
   return m;
@@ -49,35 +45,11 @@ BrdfUnderTest applyMutant(const BrdfUnderTest& base, const Mutant& mutant) {
 
 gpu::IncludeOptions mutantOverride(const Mutant& mutant) {
   const auto root = gpu::shaderRoot();
-  const BrdfUnderTest base{mutant.file, readTextFile(root / mutant.file),
-                           (root / mutant.file).parent_path()};
-  const BrdfUnderTest mutated = applyMutant(base, mutant);
+  const gpu::SourceOverride base{mutant.file, readTextFile(root / mutant.file),
+                                 (root / mutant.file).parent_path()};
   gpu::IncludeOptions options;
-  options.overrides[mutant.file] = {mutated.display_name, mutated.text, mutated.directory};
+  options.overrides[mutant.file] = applyMutant(base, mutant);
   return options;
-}
-
-MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const SweepSpec& sweep,
-                        const ref::BrdfModel& model) {
-  MutantOutcome out;
-  out.mutant = mutant;
-  const BrdfUnderTest mutated = applyMutant(base, mutant);
-  std::optional<BrdfKernel> kernel;
-  try {
-    kernel.emplace(mutated);
-  } catch (const gpu::ShaderError& e) {
-    out.compiled = false;
-    out.compile_log = e.what();
-    return out;
-  }
-  const BrdfComparison result = checkBrdf(*kernel, sweep, model);
-  for (const auto& t : result.terms) {
-    if (!t.pass()) out.caught_by.push_back(t.term);
-    out.failures += t.failures;
-    out.max_bound_ratio = std::max(out.max_bound_ratio, t.max_bound_ratio);
-  }
-  out.caught = !out.caught_by.empty();
-  return out;
 }
 
 }  // namespace pbrcheck::check

@@ -1,0 +1,70 @@
+#include "check/brdf_stage.h"
+
+#include <optional>
+
+#include "gpu/shader_library.h"
+#include "util/stopwatch.h"
+
+namespace pbrcheck::check {
+
+std::filesystem::path shippedMutantsFile() { return gpu::shaderRoot() / "brdf/mutants.json"; }
+
+nlohmann::json toJson(const ref::BrdfModel& m) {
+  return {{"geometry", std::string(ref::name(m.geometry))},
+          {"diffuse", std::string(ref::name(m.diffuse))},
+          {"min_roughness", m.min_roughness},
+          {"min_NoV", m.min_NoV},
+          {"min_specular_denominator", m.min_denominator},
+          {"dielectric_f0", m.dielectric_f0}};
+}
+
+nlohmann::json toleranceJson() {
+  return {{"rule", "|gpu - ref| <= factor * fp32 bound + FLT_MIN (GLSL 4.60 4.7.1)"},
+          {"factor", kBoundSafetyFactor},
+          {"relative_error_floor", kRelativeErrorFloor}};
+}
+
+MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const SweepSpec& sweep,
+                        const ref::BrdfModel& model) {
+  const BrdfUnderTest mutated = applyMutant(base, mutant);
+  std::optional<BrdfKernel> kernel;
+  try {
+    kernel.emplace(mutated);
+  } catch (const gpu::ShaderError& e) {
+    return uncompiledMutant(mutant, e.what());
+  }
+  return mutantOutcome(mutant, checkBrdf(*kernel, sweep, model));
+}
+
+StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
+  const util::Stopwatch clock;
+  StageResult r;
+  r.id = "brdf";
+  r.title = "BRDF: the GLSL against its double-precision twin";
+  r.parameters = {{"brdf", o.brdf.display_name},
+                  {"sweep_source", o.sweep_source},
+                  {"sweep", nlohmann::json::parse(toJson(o.sweep))},
+                  {"model", toJson(o.model)},
+                  {"tolerance", toleranceJson()}};
+  {
+    BrdfKernel kernel(o.brdf);
+    progress.start("BRDF sweep", o.sweep.count);
+    r.rows = checkBrdf(kernel, o.sweep, o.model, 1 << 18, progress);
+    progress.finish();
+  }
+  r.timing.phases.push_back({"sweep", clock.seconds()});
+  if (o.mutants) {
+    const util::Stopwatch mutants_clock;
+    progress.start("BRDF mutants", static_cast<int64_t>(o.mutants->mutants.size()));
+    for (const auto& m : o.mutants->mutants) {
+      r.mutants.push_back(runMutant(o.brdf, m, o.sweep, o.model));
+      progress.advance();
+    }
+    progress.finish();
+    r.timing.phases.push_back({"mutants", mutants_clock.seconds()});
+  }
+  r.timing.seconds = clock.seconds();
+  return r;
+}
+
+}  // namespace pbrcheck::check

@@ -1,0 +1,136 @@
+#include "check/stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pbrcheck::check {
+
+int DataTable::column(std::string_view name) const {
+  for (size_t c = 0; c < columns.size(); ++c)
+    if (columns[c] == name) return static_cast<int>(c);
+  return -1;
+}
+
+double DataTable::number(size_t row, int c) const {
+  if (c < 0 || row >= rows.size() || static_cast<size_t>(c) >= rows[row].size()) return NAN;
+  const Cell& cell = rows[row][static_cast<size_t>(c)];
+  return std::holds_alternative<double>(cell) ? std::get<double>(cell) : NAN;
+}
+
+std::string DataTable::text(size_t row, int c) const {
+  if (c < 0 || row >= rows.size() || static_cast<size_t>(c) >= rows[row].size()) return "";
+  const Cell& cell = rows[row][static_cast<size_t>(c)];
+  return std::holds_alternative<std::string>(cell) ? std::get<std::string>(cell) : "";
+}
+
+bool StageResult::pass() const {
+  for (const auto& c : checks())
+    if (!c.pass) return false;
+  return true;
+}
+
+std::vector<CheckSummary> StageResult::checks() const {
+  using Kind = CheckSummary::Kind;
+  std::vector<CheckSummary> out;
+  for (const auto& r : rows)
+    out.push_back({Kind::kRow, r.group, r.name(), r.pass(), r.stats.max_bound_ratio,
+                   r.stats.max_bound_ratio, std::nullopt, r.where});
+  for (const auto& m : measurements) {
+    if (!m.threshold) continue;
+    const double closeness = *m.threshold > 0.0 ? m.value / *m.threshold
+                             : m.value <= 0.0   ? 0.0
+                                                : std::numeric_limits<double>::infinity();
+    out.push_back(
+        {Kind::kMeasurement, m.group, m.name, m.pass(), closeness, m.value, m.threshold, m.where});
+  }
+  if (!mutants.empty()) {
+    CheckSummary c{Kind::kMutants,
+                   "",
+                   "mutants caught",
+                   true,
+                   0.0,
+                   static_cast<double>(mutantsCaught()),
+                   static_cast<double>(mutants.size()),
+                   ""};
+    std::string survivors;
+    for (const auto& m : mutants) {
+      if (!m.pass()) {
+        c.pass = false;
+        c.closeness = std::numeric_limits<double>::infinity();
+        survivors += (survivors.empty() ? "" : ", ") + m.mutant.id;
+      } else if (1.0 / m.max_bound_ratio > c.closeness) {
+        c.closeness = 1.0 / m.max_bound_ratio;
+        c.where = "narrowest: " + m.mutant.id;
+      }
+    }
+    if (!survivors.empty()) c.where = "survived: " + survivors;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+bool closerToFailing(const CheckSummary& a, const CheckSummary& b) {
+  if (a.pass != b.pass) return !a.pass;
+  return a.closeness > b.closeness;
+}
+
+std::optional<CheckSummary> StageResult::closest() const {
+  std::optional<CheckSummary> best;
+  for (auto& c : checks())
+    if (!best || closerToFailing(c, *best)) best = std::move(c);
+  return best;
+}
+
+const Row* StageResult::row(std::string_view name, std::string_view group) const {
+  for (const auto& r : rows)
+    if (r.name() == name && (group.empty() || r.group == group)) return &r;
+  return nullptr;
+}
+
+const Measurement* StageResult::measurement(std::string_view name, std::string_view group) const {
+  for (const auto& m : measurements)
+    if (m.name == name && (group.empty() || m.group == group)) return &m;
+  return nullptr;
+}
+
+const StageImage* StageResult::image(std::string_view image_id) const {
+  for (const auto& i : images)
+    if (i.id == image_id) return &i;
+  return nullptr;
+}
+
+const DataTable* StageResult::table(std::string_view table_id) const {
+  for (const auto& t : tables)
+    if (t.id == table_id) return &t;
+  return nullptr;
+}
+
+int StageResult::mutantsCaught() const {
+  return static_cast<int>(
+      std::count_if(mutants.begin(), mutants.end(), [](const auto& m) { return m.caught; }));
+}
+
+MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows) {
+  MutantOutcome out;
+  out.mutant = mutant;
+  for (const auto& r : rows) {
+    if (!r.pass() &&
+        std::find(out.caught_by.begin(), out.caught_by.end(), r.name()) == out.caught_by.end())
+      out.caught_by.push_back(r.name());
+    out.failures += r.stats.failures;
+    out.max_bound_ratio = std::max(out.max_bound_ratio, r.stats.max_bound_ratio);
+  }
+  out.caught = !out.caught_by.empty();
+  return out;
+}
+
+MutantOutcome uncompiledMutant(const Mutant& mutant, const std::string& log) {
+  MutantOutcome out;
+  out.mutant = mutant;
+  out.compiled = false;
+  out.compile_log = log;
+  return out;
+}
+
+}  // namespace pbrcheck::check

@@ -1,0 +1,138 @@
+// The result model of every check: a stage (validate's BRDF, IBL and frame stages, render's pixel
+// check, a bake) has an id and a title and returns a StageResult. Its checks are of two kinds,
+// never mixed: equivalence rows (a GLSL function against its reference twin, whose name the row
+// takes) and accuracy measurements (an approximation against converged truth, with a threshold);
+// and the mutants that prove the rows catch bugs. Images, data tables (for figures) and the
+// stage's timing come with it. The CLI prints a StageResult, reports/result_json.h writes and
+// reads it, and the report shows it: none of them computes a verdict.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "check/mutant.h"
+#include "check/term_stats.h"
+#include "io/image_io.h"
+
+namespace pbrcheck::check {
+
+// An equivalence row: the GPU's values of one function against its reference twin.
+struct Row {
+  std::string group;   // a heading within the stage ("bake, builtin:sky"), or empty
+  TermStats stats;     // stats.term is the row's name: the twin's, e.g. "D_GGX"
+  std::string where;   // where the worst value lies: "sample 123, F.r", "pixel (3, 4), sphere"
+  std::string inputs;  // that value's inputs in full, where the stage can say them
+  const std::string& name() const { return stats.term; }
+  bool pass() const { return stats.pass(); }
+};
+
+// An accuracy measurement. With a threshold it is a check (value <= threshold passes); without
+// one it is a figure the stage reports alongside.
+struct Measurement {
+  std::string group, name;
+  double value = 0.0;
+  std::optional<double> threshold;
+  std::string where;
+  bool pass() const { return !threshold || value <= *threshold; }
+};
+
+// An image behind a stage's checks, written with the result (reports/result_json.h).
+struct StageImage {
+  enum class Kind {
+    kRadiance,  // linear HDR values (an environment's level, a linear frame)
+    kDisplay,   // display values in [0, 1]
+    kError,     // per texel, the largest |gpu - ref| / tolerance (1 channel)
+    kTable,     // a table's values (the split-sum DFG table: A, B)
+  };
+  std::string id;  // unique within the stage, e.g. "dfg_gpu"
+  std::string group, caption;
+  Kind kind = Kind::kRadiance;
+  std::string file;  // where it is written, relative to the result's folder, ".exr" or ".png"
+  ExrWriteOptions exr{.half = false};
+  Image image;                // the pixels; empty in a result read back
+  int width = 0, height = 0;  // of the image as written
+  std::string pixel_sha1;     // io/image_io.h pixelHash, set when written
+};
+
+// Numbers for a figure (the white-furnace curve, the split-sum error grid): named columns, a
+// number or a text per cell.
+struct DataTable {
+  using Cell = std::variant<double, std::string>;
+  std::string id, title;
+  std::vector<std::string> columns;
+  std::vector<std::vector<Cell>> rows;
+  int column(std::string_view name) const;         // -1 where absent
+  double number(size_t row, int column) const;     // NaN where not a number
+  std::string text(size_t row, int column) const;  // "" where not a text
+};
+
+struct Timing {
+  struct Phase {
+    std::string name;
+    double seconds = 0.0;
+  };
+  double seconds = 0.0;
+  std::vector<Phase> phases;  // where the time went
+};
+
+// One check of a stage, as a summary lists it.
+struct CheckSummary {
+  enum class Kind { kRow, kMeasurement, kMutants };
+  Kind kind = Kind::kRow;
+  std::string group, name;
+  bool pass = true;
+  // How close to failing: err/tol for a row, value / threshold for a measurement; for the
+  // mutants, 1 / err/tol of the one caught most narrowly, or infinity where one survived. A check
+  // fails above 1.
+  double closeness = 0.0;
+  double value = 0.0;               // err/tol, the measurement, or the mutants caught
+  std::optional<double> threshold;  // of a measurement; the mutants run
+  std::string where;
+};
+
+// Whether `a` is closer to failing than `b`: a failure before every pass, then the larger
+// closeness. The one ranking of checks (StageResult::closest, the report's summary).
+bool closerToFailing(const CheckSummary& a, const CheckSummary& b);
+
+struct StageResult {
+  std::string id, title;
+  nlohmann::json parameters = nlohmann::json::object();  // the stage's inputs, as given
+  std::vector<Row> rows;
+  std::vector<Measurement> measurements;
+  std::vector<MutantOutcome> mutants;  // empty where the stage ran none
+  std::vector<StageImage> images;
+  std::vector<DataTable> tables;
+  Timing timing;
+
+  bool pass() const;
+  // Every check: the rows, the measurements with a threshold, and the mutants as one check.
+  std::vector<CheckSummary> checks() const;
+  // The check closest to failing (the worst failure where one fails); empty without checks.
+  std::optional<CheckSummary> closest() const;
+
+  const Row* row(std::string_view name, std::string_view group = {}) const;
+  const Measurement* measurement(std::string_view name, std::string_view group = {}) const;
+  const StageImage* image(std::string_view image_id) const;
+  const DataTable* table(std::string_view table_id) const;
+  int mutantsCaught() const;
+};
+
+// A mutant's outcome from the rows a stage computed with it in place.
+MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows);
+// A mutant that does not compile: the validator cannot have caught it.
+MutantOutcome uncompiledMutant(const Mutant& mutant, const std::string& log);
+
+// A row from an accumulator; `where(sample)` names the worst value's place.
+template <class Where>
+Row makeRow(const TermAccumulator& acc, std::string group, Where&& where) {
+  Row row{std::move(group), acc.finish(), "", ""};
+  if (row.stats.worst.sample >= 0) row.where = where(row.stats.worst.sample);
+  return row;
+}
+
+}  // namespace pbrcheck::check

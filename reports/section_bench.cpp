@@ -1,0 +1,226 @@
+// Frame cost: each map's cost relative to no maps, cost against resolution, every benchmark's
+// median; with two sets, the deltas from A to B by pbrcheck bench's own rule (bench/compare.h).
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <regex>
+#include <set>
+
+#include "bench/compare.h"
+#include "reports/html.h"
+#include "reports/sections.h"
+
+namespace pbrcheck::reports {
+namespace {
+
+using html::format;
+
+struct Matrix {
+  // Frame/MAPS/rR/WxH medians in ms.
+  std::map<std::tuple<std::string, std::string, std::string>, double> cells;
+  const std::map<std::string, bench::BenchmarkRuns>* runs = nullptr;
+};
+
+Matrix matrixOf(const BenchFile& f) {
+  Matrix m;
+  m.runs = &f.runs;
+  static const std::regex kCell(R"(Frame/([a-z]+)/r([0-9.]+)/([0-9]+x[0-9]+)(/manual_time)?)");
+  for (const auto& [name, r] : f.runs) {
+    std::smatch s;
+    if (std::regex_match(name, s, kCell))
+      m.cells[{s[1], s[2], s[3]}] = bench::median(r.real_ns) / 1e6;
+  }
+  return m;
+}
+
+double pixelsOf(const std::string& wxh) {
+  const auto x = wxh.find('x');
+  return std::stod(wxh.substr(0, x)) * std::stod(wxh.substr(x + 1));
+}
+
+// Each map's frame time over the time without maps: the geometric mean of the ratio over the
+// (roughness, resolution) cells measured with both.
+std::map<std::string, double> mapRatios(const Matrix& m) {
+  std::map<std::string, std::pair<double, int>> logs;
+  for (const auto& [key, ms] : m.cells) {
+    const auto& [map, r, res] = key;
+    const auto none = m.cells.find({"none", r, res});
+    if (none == m.cells.end()) continue;
+    logs[map].first += std::log(ms / none->second);
+    logs[map].second += 1;
+  }
+  std::map<std::string, double> out;
+  for (const auto& [map, l] : logs) out[map] = std::exp(l.first / l.second);
+  return out;
+}
+
+void mapCost(Page& page, const Runs& runs, const std::vector<std::optional<Matrix>>& m) {
+  std::vector<std::map<std::string, double>> ratios;
+  for (const auto& x : m) ratios.push_back(x ? mapRatios(*x) : std::map<std::string, double>{});
+  std::vector<std::string> maps;  // the matrix's own order of map cases
+  for (const char* name : {"none", "albedo", "normal", "roughness", "metalness", "ao", "emissive",
+                           "opacity", "displacement", "all"})
+    if (std::any_of(ratios.begin(), ratios.end(), [&](const auto& r) { return r.count(name); }))
+      maps.push_back(name);
+  if (maps.empty()) return;
+  nlohmann::json bars = nlohmann::json::array();
+  HtmlTable t;
+  t.head = {"maps"};
+  for (size_t k = 0; k < m.size(); ++k) {
+    if (!m[k]) continue;
+    nlohmann::json y = nlohmann::json::array();
+    for (const auto& map : maps)
+      y.push_back(ratios[k].count(map) ? nlohmann::json(ratios[k][map]) : nlohmann::json(nullptr));
+    bars.push_back({{"label", runs.comparing() ? runs.name(k) : "ratio to no maps"}, {"y", y}});
+    t.head.push_back(runs.label("ratio to none", k));
+  }
+  for (const auto& map : maps) {
+    std::vector<HtmlTable::Cell> row = {{map, ""}};
+    for (size_t k = 0; k < m.size(); ++k)
+      if (m[k]) row.push_back({ratios[k].count(map) ? format(ratios[k][map]) : "-", ""});
+    t.add(row);
+  }
+  page.figure(page.plot({{"kind", "bars"},
+                         {"title", "Frame cost of each map, relative to no maps"},
+                         {"ylabel", "time / time without maps"},
+                         {"categories", maps},
+                         {"hline", {{"y", 1.0}, {"label", "no maps"}}},
+                         {"series", bars}},
+                        "map_cost"),
+              "The geometric mean over roughness and resolution of each map's frame time over the "
+              "time without maps");
+  page.table(t);
+}
+
+void resolutionCost(Page& page, const Runs& runs, const std::vector<std::optional<Matrix>>& m) {
+  nlohmann::json series = nlohmann::json::array();
+  HtmlTable t;
+  t.head = {"every map, roughness 0.5"};
+  for (size_t k = 0; k < m.size(); ++k) {
+    if (!m[k]) continue;
+    t.head.push_back(runs.label("ms", k));
+    t.head.push_back(runs.label("Mpix/s", k));
+    for (const char* map : {"none", "all"}) {
+      nlohmann::json x = nlohmann::json::array(), y = nlohmann::json::array();
+      for (const auto& [key, ms] : m[k]->cells)
+        if (std::get<0>(key) == map && std::get<1>(key) == "0.50") {
+          x.push_back(pixelsOf(std::get<2>(key)) / 1e6);
+          y.push_back(ms);
+        }
+      if (!x.empty())
+        series.push_back(
+            {{"label",
+              std::string(map == std::string("all") ? "every map" : "no maps") + runs.suffix(k)},
+             {"x", x},
+             {"y", y},
+             {"style", k == 0 ? "-" : "--"}});
+    }
+  }
+  if (series.empty()) return;
+  page.figure(page.plot({{"kind", "lines"},
+                         {"title", "Frame cost against resolution (roughness 0.5)"},
+                         {"xlabel", "megapixels"},
+                         {"ylabel", "ms per frame"},
+                         {"series", series}},
+                        "resolution_cost"),
+              "Median frame time against the number of pixels");
+  for (const char* res : {"640x360", "1280x720", "1920x1080"}) {
+    std::vector<HtmlTable::Cell> row = {{res, ""}};
+    for (const auto& x : m) {
+      if (!x) continue;
+      const auto it = x->cells.find({"all", "0.50", res});
+      const double ms = it == x->cells.end() ? NAN : it->second;
+      row.push_back({format(ms), ""});
+      row.push_back({format(pixelsOf(res) / 1e3 / ms), ""});
+    }
+    t.add(row);
+  }
+  page.table(t);
+}
+
+// The deltas from A to B, Google Benchmark's compare.py colours (red above +5%, cyan below -7%),
+// the verdict by pbrcheck bench's rule.
+void deltas(Page& page, const Matrix& a, const Matrix& b) {
+  page.heading("B against A");
+  const auto deltas = bench::compareRuns(*a.runs, *b.runs);
+  int regressions = 0;
+  for (const auto& d : deltas) regressions += d.regression ? 1 : 0;
+  page.para(std::to_string(deltas.size()) + " benchmarks, " + std::to_string(regressions) +
+            " regressed (two-sided Mann-Whitney U at alpha 0.05 and a change of the median beyond "
+            "5%). Colours as Google Benchmark's compare.py: red slower by more than 5%, cyan "
+            "faster by more than 7%.");
+  HtmlTable t;
+  t.cls = "deltas";
+  t.head = {"benchmark", "A (ms)", "B (ms)", "change", "p-value", "verdict"};
+  for (const auto& d : deltas) {
+    const char* cls = d.missing                   ? ""
+                      : d.relative_change > 0.05  ? "slower"
+                      : d.relative_change < -0.07 ? "faster"
+                                                  : "";
+    const std::string verdict = d.missing       ? "missing"
+                                : d.regression  ? "REGRESSION"
+                                : d.improvement ? "improvement"
+                                : d.too_few     ? "too few repetitions"
+                                                : "";
+    t.add({{d.name, ""},
+           {format(d.baseline_median_ns / 1e6), ""},
+           {format(d.current_median_ns / 1e6), ""},
+           {d.missing ? "" : html::percent(d.relative_change), ""},
+           {d.missing ? "" : format(d.p_value), ""},
+           {verdict, ""}},
+          cls);
+  }
+  page.table(t);
+}
+
+void everyBenchmark(Page& page, const Runs& runs, const std::vector<std::optional<Matrix>>& m) {
+  page.beginDetails("Every benchmark (median ms)");
+  HtmlTable t;
+  t.head = {"benchmark"};
+  for (size_t k = 0; k < runs.sets.size(); ++k)
+    t.head.push_back(runs.comparing() ? runs.name(k) : "ms");
+  std::set<std::string> names;
+  for (const auto& x : m)
+    if (x)
+      for (const auto& [name, r] : *x->runs) names.insert(name);
+  for (const auto& name : names) {
+    std::vector<HtmlTable::Cell> row = {{name, ""}};
+    for (const auto& x : m) {
+      const auto it = x ? x->runs->find(name) : decltype(x->runs->end()){};
+      row.push_back(
+          {x && it != x->runs->end() ? format(bench::median(it->second.real_ns) / 1e6) : "-", ""});
+    }
+    t.add(row);
+  }
+  page.table(t);
+  page.endDetails();
+}
+
+}  // namespace
+
+void benchSection(Page& page, const Runs& runs) {
+  std::vector<std::optional<Matrix>> m;
+  for (const auto& s : runs.sets)
+    m.push_back(s.bench ? std::optional(matrixOf(*s.bench)) : std::nullopt);
+  if (std::none_of(m.begin(), m.end(), [](const auto& x) { return x.has_value(); })) return;
+  page.section("bench", "Frame cost");
+  for (size_t k = 0; k < runs.sets.size(); ++k)
+    if (const auto& b = runs.sets[k].bench) {
+      auto get = [&](const char* key) {
+        const auto it = b->context.find(key);
+        return it == b->context.end() ? std::string() : it->second;
+      };
+      page.para((runs.comparing() ? runs.name(k) + ": " : "") +
+                "median wall time of a frame after glFinish over the repetitions; " +
+                get("gl_renderer") + ", " + get("num_cpus") + " CPUs, LP_NUM_THREADS " +
+                get("LP_NUM_THREADS") + ", bake " + get("bake_size") + ", " + get("date") + ".");
+    }
+  mapCost(page, runs, m);
+  resolutionCost(page, runs, m);
+  if (runs.comparing() && m[0] && m[1]) deltas(page, *m[0], *m[1]);
+  everyBenchmark(page, runs, m);
+  page.endSection();
+}
+
+}  // namespace pbrcheck::reports

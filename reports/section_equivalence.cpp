@@ -1,0 +1,142 @@
+// Equivalence: the rows of every stage (a GLSL function against its reference twin), one generic
+// table per stage and group, each run's figures side by side; and where a stage's rows carry
+// error profiles (the BRDF's, over roughness and NoV), the profiles as plots.
+#include <algorithm>
+#include <cmath>
+
+#include "reports/html.h"
+#include "reports/sections.h"
+
+namespace pbrcheck::reports {
+namespace {
+
+using html::format;
+
+// The stages with rows, by id in the order first seen, with their title.
+std::vector<std::pair<std::string, std::string>> stagesWithRows(const Runs& runs) {
+  std::vector<std::pair<std::string, std::string>> ids;
+  for (const auto& set : runs.sets)
+    for (const auto& [file, stage] : stagesOf(set))
+      if (!stage->rows.empty() &&
+          std::none_of(ids.begin(), ids.end(), [&](const auto& i) { return i.first == stage->id; }))
+        ids.push_back({stage->id, stage->title});
+  return ids;
+}
+
+std::vector<std::string> groupsOf(const std::vector<const check::StageResult*>& stages) {
+  std::vector<std::string> groups;
+  for (const auto* s : stages)
+    if (s)
+      for (const auto& r : s->rows)
+        if (std::find(groups.begin(), groups.end(), r.group) == groups.end())
+          groups.push_back(r.group);
+  return groups;
+}
+
+void rowTable(Page& page, const Runs& runs, const std::vector<const check::StageResult*>& stages,
+              const std::string& group) {
+  std::vector<std::string> names;
+  for (const auto* s : stages)
+    if (s)
+      for (const auto& r : s->rows)
+        if (r.group == group && std::find(names.begin(), names.end(), r.name()) == names.end())
+          names.push_back(r.name());
+  HtmlTable t;
+  t.head = {"row"};
+  for (size_t k = 0; k < stages.size(); ++k)
+    for (const char* h : {"values", "max rel", "p99 rel", "max ULP", "err/tol", "verdict"})
+      t.head.push_back(runs.label(h, k));
+  if (runs.comparing()) t.head.push_back("err/tol B / A");
+  t.head.push_back("worst at");
+  for (const auto& name : names) {
+    std::vector<HtmlTable::Cell> cells = {{name, ""}};
+    std::vector<double> ratio;
+    std::string where;
+    for (const auto* s : stages) {
+      const check::Row* r = s ? s->row(name, group) : nullptr;
+      if (!r || r->group != group) {
+        cells.push_back({"absent", "", 6});
+        ratio.push_back(NAN);
+        continue;
+      }
+      const auto& st = r->stats;
+      cells.push_back({std::to_string(st.values), ""});
+      cells.push_back({format(st.max_relative), ""});
+      cells.push_back({format(st.p99_relative), ""});
+      cells.push_back({std::to_string(st.max_ulp), ""});
+      cells.push_back({format(st.max_bound_ratio), ""});
+      cells.push_back({r->pass() ? "pass" : "FAIL", r->pass() ? "pass" : "fail"});
+      ratio.push_back(st.max_bound_ratio);
+      where = r->where;
+    }
+    if (runs.comparing()) cells.push_back({ratio[0] > 0 ? format(ratio[1] / ratio[0]) : "-", ""});
+    cells.push_back({where, ""});
+    t.add(cells);
+  }
+  page.table(t);
+}
+
+// Where the error lives: the largest error over tolerance in bins of roughness and of NoV, for
+// every row that records it.
+void profilePlots(Page& page, const Runs& runs,
+                  const std::vector<const check::StageResult*>& stages, const std::string& id) {
+  for (const auto& [axis, label] : std::vector<std::pair<std::string, std::string>>{
+           {"by_roughness", "perceptual roughness"}, {"by_NoV", "NoV"}}) {
+    nlohmann::json series = nlohmann::json::array();
+    for (size_t k = 0; k < stages.size(); ++k) {
+      if (!stages[k]) continue;
+      for (const auto& r : stages[k]->rows) {
+        const auto& p = axis == "by_roughness" ? r.stats.by_roughness : r.stats.by_NoV;
+        if (p.empty()) continue;
+        nlohmann::json x = nlohmann::json::array(), y = nlohmann::json::array();
+        for (size_t b = 0; b < p.values.size(); ++b) {
+          if (p.values[b] == 0) continue;
+          x.push_back((static_cast<double>(b) + 0.5) / static_cast<double>(p.values.size()));
+          y.push_back(std::isfinite(p.max_ratio[b]) ? nlohmann::json(p.max_ratio[b])
+                                                    : nlohmann::json(nullptr));
+        }
+        series.push_back({{"label", r.name() + runs.suffix(k)},
+                          {"x", x},
+                          {"y", y},
+                          {"style", k == 0 ? "-" : "--"}});
+      }
+    }
+    if (series.empty()) continue;
+    page.figure(page.plot({{"kind", "lines"},
+                           {"title", "Largest error over tolerance against " + label},
+                           {"xlabel", label},
+                           {"ylabel", "max |gpu - ref| / tolerance"},
+                           {"logy", true},
+                           {"legend_columns", 3},
+                           {"hline", {{"y", 1.0}, {"label", "tolerance"}}},
+                           {"series", series}},
+                          id + "_" + axis),
+                "Every row's largest error over its tolerance in each of 20 bins of " + label +
+                    " (pass below 1)");
+  }
+}
+
+}  // namespace
+
+void equivalenceSection(Page& page, const Runs& runs) {
+  const auto ids = stagesWithRows(runs);
+  if (ids.empty()) return;
+  page.section("equivalence", "Equivalence: the GLSL against its double-precision twin");
+  page.para(
+      "Each row is one GLSL function (its reference twin in reference/ has the same name) "
+      "evaluated on the GPU and in double on the same float inputs. Tolerance: |gpu - ref| <= 2 x "
+      "the fp32 error bound of the reference's own operations (GLSL 4.60 4.7.1) + FLT_MIN; "
+      "err/tol below 1 passes.");
+  for (const auto& [id, title] : ids) {
+    std::vector<const check::StageResult*> stages;
+    for (const auto& set : runs.sets) stages.push_back(findStage(set, id).stage);
+    for (const auto& group : groupsOf(stages)) {
+      page.heading(title + (group.empty() ? "" : ": " + group));
+      rowTable(page, runs, stages, group);
+    }
+    profilePlots(page, runs, stages, id);
+  }
+  page.endSection();
+}
+
+}  // namespace pbrcheck::reports

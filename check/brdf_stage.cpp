@@ -40,7 +40,7 @@ StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
   const util::Stopwatch clock;
   StageResult r;
   r.id = "brdf";
-  r.title = "BRDF: the GLSL against its double-precision twin";
+  r.title = "BRDF";
   r.parameters = {{"brdf", o.brdf.display_name},
                   {"sweep_source", o.sweep_source},
                   {"sweep", nlohmann::json::parse(toJson(o.sweep))},

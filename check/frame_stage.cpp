@@ -104,7 +104,7 @@ StageResult runFrameStage(const FrameStageOptions& o, util::Progress& progress) 
     const render::Frame frame = renderer.renderRecorded();
     FrameComparison c = checkFrame(frame, renderer, o.model);
     Image reference = std::move(c.reference);
-    r = pixelCheckResult("frame", "Frame: every pixel against the reference", std::move(c), s);
+    r = pixelCheckResult("frame", "Frame", std::move(c), s);
     auto display = [](std::string id, std::string caption, Image pixels) {
       StageImage im;
       im.id = std::move(id);

@@ -208,6 +208,20 @@ void addShippedBake(StageResult& r, const IblStageOptions& o, const ref::BrdfMod
   }
 }
 
+// The equivalence bake's levels of each accuracy environment, captioned also with the shipped
+// bake's error against the truth at that level.
+void captionAccuracy(StageResult& r) {
+  for (auto& im : r.images) {
+    const auto at = im.id.rfind("_L");
+    if (im.id.rfind("prefiltered_", 0) != 0 || at == std::string::npos) continue;
+    const std::string level = im.id.substr(at + 2);
+    for (const auto& m : r.measurements)
+      if (m.group == im.group && m.name.rfind("prefiltered L" + level + " ", 0) == 0 &&
+          m.name.find("RMS") != std::string::npos)
+        im.caption += " · RMS vs truth " + format("%.3g", m.value) + " (shipped bake)";
+  }
+}
+
 nlohmann::json parametersOf(const IblStageOptions& o) {
   return {{"equivalence_bake", ibl::bakeParamsJson(o.equivalence_bake)},
           {"accuracy_bake", ibl::bakeParamsJson(o.accuracy_bake)},
@@ -288,6 +302,7 @@ StageResult runIblStage(const IblStageOptions& o, const ref::BrdfModel& model,
   addSplitSum(r, o, model, images, thresholds.split_sum_max_rel, progress);
   progress.relabel("IBL accuracy: white furnace");
   addFurnace(r, o, model, lookups, thresholds);
+  captionAccuracy(r);
   progress.finish();
   r.timing.phases.push_back({"accuracy", accuracy_clock.seconds()});
 

@@ -45,12 +45,9 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
   sub->add_flag("--quiet", o.quiet, "Print the files written only");
 }
 
-int runRender(const RenderOptions& o) {
-  std::vector<std::string> sets = o.sets;
-  if (o.width) sets.push_back("width=" + std::to_string(*o.width));
-  if (o.height) sets.push_back("height=" + std::to_string(*o.height));
-  const scene::Scene scene =
-      o.scene_file.empty() ? scene::defaultScene(sets) : scene::loadScene(o.scene_file, sets);
+namespace {
+
+render::RendererOptions rendererOptions(const RenderOptions& o) {
   render::RendererOptions options;
   options.overrides = shaderOverrides(o.shaders);
   options.bake.size = o.bake_size;
@@ -60,6 +57,10 @@ int runRender(const RenderOptions& o) {
       std::min(options.bake.irradiance_size, std::max(1, o.bake_size / 2));
   if (const auto problem = options.bake.validate(); !problem.empty())
     throw InputError("--bake-size " + std::to_string(o.bake_size) + ": " + problem);
+  return options;
+}
+
+std::vector<std::pair<int, int>> probesOf(const RenderOptions& o, const scene::Scene& scene) {
   std::vector<std::pair<int, int>> probes;
   for (const auto& p : o.probes) {
     int x = -1, y = -1;
@@ -70,64 +71,79 @@ int runRender(const RenderOptions& o) {
                        " x " + std::to_string(scene.height) + " frame");
     probes.emplace_back(x, y);
   }
-  const bool check = o.check || !probes.empty();
-  const std::filesystem::path out = o.output;
+  return probes;
+}
+
+// The folder is made only once there is a frame to write into it: a failed render leaves nothing
+// behind. Its parent must exist now.
+void checkOutput(const std::string& output) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  // The folder is made only once there is a frame to write into it: a failed render leaves
-  // nothing behind. Its parent must exist now.
-  const auto parent = std::filesystem::absolute(out).parent_path();
-  if (std::filesystem::exists(out, ec) ? !std::filesystem::is_directory(out, ec)
-                                       : !std::filesystem::is_directory(parent, ec))
-    throw InputError(o.output + ": cannot write the frame there: " +
-                     (std::filesystem::exists(out, ec)
-                          ? "not a folder"
-                          : "folder " + parent.string() + " does not exist"));
+  const auto parent = fs::absolute(output).parent_path();
+  if (fs::exists(output, ec) ? !fs::is_directory(output, ec) : !fs::is_directory(parent, ec))
+    throw InputError(output + ": cannot write the frame there: " +
+                     (fs::exists(output, ec) ? "not a folder"
+                                             : "folder " + parent.string() + " does not exist"));
+}
+
+// render --check: every pixel of the recorded frame against the reference, as check.json with
+// error.exr and error.png (its heat map).
+check::ResultDocument checkRendered(render::Renderer& renderer, const render::Frame& recorded,
+                                    const check::Provenance& provenance) {
+  check::FrameComparison cmp = check::checkFrame(recorded, renderer);
+  check::StageImage heat;
+  heat.id = "error_heat_map";
+  heat.caption = "error / tolerance, inferno over log10 in [-4, 1]";
+  heat.kind = check::StageImage::Kind::kDisplay;
+  heat.file = "error.png";
+  heat.image = check::errorHeatMap(cmp.error);
+  check::ResultDocument checked{
+      "pbrcheck render --check",
+      provenance,
+      {check::pixelCheckResult("render-check", "Pixel check of the rendered frame", std::move(cmp),
+                               renderer.scene())},
+      {}};
+  checked.stages[0].images.push_back(std::move(heat));
+  return checked;
+}
+
+}  // namespace
+
+int runRender(const RenderOptions& o) {
+  std::vector<std::string> sets = o.sets;
+  if (o.width) sets.push_back("width=" + std::to_string(*o.width));
+  if (o.height) sets.push_back("height=" + std::to_string(*o.height));
+  const scene::Scene scene =
+      o.scene_file.empty() ? scene::defaultScene(sets) : scene::loadScene(o.scene_file, sets);
+  const render::RendererOptions options = rendererOptions(o);
+  const auto probes = probesOf(o, scene);
+  checkOutput(o.output);
 
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
-  if (!o.quiet)
-    std::cout << "GPU: " << ctx->info().renderer << " | " << ctx->info().version << " ["
-              << ctx->info().platform << "]\n";
+  check::ResultDocument rendered{"pbrcheck render", check::currentProvenance(ctx->info()), {}, {}};
+  if (!o.quiet) reports::printProvenance(std::cout, rendered.provenance);
   render::Renderer renderer(scene, options);
-  renderer.renderTimed();  // the first frame compiles the shaders' variants; its time is not the
-                           // frame's
+  renderer.renderTimed();  // the first frame compiles the shaders' variants: not the frame's time
   const render::Frame frame = renderer.render();
-  check::ResultDocument rendered{"pbrcheck render",
-                                 check::currentProvenance(ctx->info()),
-                                 {check::renderResult(frame, renderer)},
-                                 ctx->takeDebugMessages()};
-  std::vector<std::filesystem::path> files =
-      reports::writeResultFolder(out, rendered, "render.json");
+  rendered.stages.push_back(check::renderResult(frame, renderer));
+  rendered.gl_messages = ctx->takeDebugMessages();
+  auto files = reports::writeResultFolder(o.output, rendered, "render.json");
   int exit_code = kExitPass;
-  if (check) {
+  if (o.check || !probes.empty()) {
     const render::Frame recorded = renderer.renderRecorded();
-    check::FrameComparison cmp = check::checkFrame(recorded, renderer);
-    const Image heat = check::errorHeatMap(cmp.error);
-    check::ResultDocument checked{
-        "pbrcheck render --check",
-        rendered.provenance,
-        {check::pixelCheckResult("render-check", "Pixel check of the rendered frame",
-                                 std::move(cmp), renderer.scene())},
-        {}};
-    check::StageImage png;
-    png.id = "error_heat_map";
-    png.caption = "error / tolerance, inferno over log10 in [-4, 1]";
-    png.kind = check::StageImage::Kind::kDisplay;
-    png.file = "error.png";
-    png.image = heat;
-    checked.stages[0].images.push_back(std::move(png));
+    check::ResultDocument checked = checkRendered(renderer, recorded, rendered.provenance);
     checked.gl_messages = ctx->takeDebugMessages();
-    const auto more = reports::writeResultFolder(out, checked, "check.json");
+    const auto more = reports::writeResultFolder(o.output, checked, "check.json");
     files.insert(files.end(), more.begin(), more.end());
     if (!o.quiet) reports::printStage(std::cout, checked.stages[0]);
     for (const auto& [x, y] : probes)
       reports::printPixelRecord(std::cout, recorded, renderer, x, y);
     if (!checked.pass()) exit_code = kExitCheckFailed;
   }
-  if (!o.quiet) {
+  if (!o.quiet)
     std::printf(
         "Frame %d x %d, %zu triangles: %.1f ms (wall time to glFinish, after a warm-up frame)\n",
         frame.width, frame.height, renderer.triangles(), frame.gpu_ms);
-  }
   for (const auto& f : files) std::cout << f.string() << "\n";
   return exit_code;
 }

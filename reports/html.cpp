@@ -60,6 +60,11 @@ std::string format(double x, int digits) {
   return buf;
 }
 
+std::pair<std::string, std::string> formatAgainst(double value, double threshold) {
+  const int digits = std::abs(value - threshold) < 1e-3 * std::abs(threshold) ? 7 : 3;
+  return {format(value, digits), format(threshold, digits)};
+}
+
 std::string percent(double r) {
   if (!std::isfinite(r)) return "-";
   char buf[32];

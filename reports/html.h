@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <utility>
 
 namespace pbrcheck::reports::html {
 
@@ -17,6 +18,9 @@ double number(const nlohmann::json& doc, const char* key);
 
 // 3 significant digits: 0.0123, 1.23e-07, 123, "inf", "-" for NaN.
 std::string format(double x, int digits = 3);
+// A measurement and its threshold with enough digits to tell them apart (3, or 7 where they
+// agree to 1e-3).
+std::pair<std::string, std::string> formatAgainst(double value, double threshold);
 // "+12.3%" from a relative change.
 std::string percent(double relative_change);
 

@@ -118,7 +118,11 @@ def draw(p, out_dir):
     ax.set_xlabel(p.get("xlabel", ""))
     ax.set_ylabel(p.get("ylabel", ""))
     if kind != "heatmap" and ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=7, ncol=p.get("legend_columns", 1))
+        if p.get("legend_below"):  # many series: the legend under the axes, not over the lines
+            ax.legend(fontsize=7, ncol=p.get("legend_columns", 1), loc="upper center",
+                      bbox_to_anchor=(0.5, -0.16))
+        else:
+            ax.legend(fontsize=7, ncol=p.get("legend_columns", 1))
     fig.tight_layout()
     path = os.path.join(out_dir, p["file"])
     os.makedirs(os.path.dirname(path), exist_ok=True)

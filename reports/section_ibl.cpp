@@ -96,10 +96,15 @@ void accuracyTable(Page& page, const Runs& runs) {
     for (const auto* s : stages) {
       const check::Measurement* m = s ? s->measurement(name, group) : nullptr;
       values.push_back(m ? m->value : NAN);
-      cells.push_back({m ? format(m->value) : "-", ""});
+      const std::string shown = !m             ? "-"
+                                : m->threshold ? html::formatAgainst(m->value, *m->threshold).first
+                                               : format(m->value);
+      cells.push_back({shown, ""});
       if (m) last = m;
     }
-    cells.push_back({last && last->threshold ? format(*last->threshold) : "", ""});
+    cells.push_back(
+        {last && last->threshold ? html::formatAgainst(last->value, *last->threshold).second : "",
+         ""});
     if (last && last->threshold)
       cells.push_back({last->pass() ? "pass" : "FAIL", last->pass() ? "pass" : "fail"});
     else

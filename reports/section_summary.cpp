@@ -2,6 +2,7 @@
 // the check closest to failing, its value and where), and every check; with two sets, the checks
 // whose verdict changed from A to B first.
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "reports/html.h"
@@ -50,9 +51,10 @@ std::vector<Check> checksOf(const ResultSet& set) {
       k.summary = c;
       if (c.kind == Kind::kMutants)
         k.shown = format(c.value) + "/" + format(c.threshold.value_or(0.0)) + " caught";
-      else if (c.threshold)
-        k.shown = format(c.value) + " (threshold " + format(*c.threshold) + ")";
-      else
+      else if (c.threshold) {
+        const auto [value, threshold] = html::formatAgainst(c.value, *c.threshold);
+        k.shown = value + " (threshold " + threshold + ")";
+      } else
         k.shown = format(c.value);
       out.push_back(std::move(k));
     }

@@ -113,6 +113,13 @@ void printMutants(std::ostream& out, const check::StageResult& s) {
   out << "Mutation score: " << s.mutantsCaught() << "/" << s.mutants.size() << " caught\n";
 }
 
+// The data behind the report's figures: named, not printed.
+void printTables(std::ostream& out, const check::StageResult& s) {
+  for (const auto& t : s.tables)
+    out << "Table " << t.id << " (" << t.rows.size() << " rows, in the result's JSON and the "
+        << "report): " << t.title << "\n";
+}
+
 std::string count(const char* what, int pass, int total) {
   return std::to_string(pass) + "/" + std::to_string(total) + " " + what;
 }
@@ -124,6 +131,7 @@ void printStage(std::ostream& out, const check::StageResult& s) {
   printRows(out, s);
   printWorst(out, s);
   printMeasurements(out, s);
+  printTables(out, s);
   printMutants(out, s);
   if (const auto c = s.closest())
     out << "Closest to failing: " << c->name << (c->group.empty() ? "" : " (" + c->group + ")")

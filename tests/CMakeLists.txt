@@ -113,3 +113,7 @@ endif()
 # The bad-input corpus (tests/corpus/corpus.json): every subcommand on every bad file, exit 2.
 pbrcheck_test(bad_input_corpus_test bad_input_corpus_test.cpp)
 add_dependencies(bad_input_corpus_test pbrcheck)
+# The documentation's commands (README.md, docs/*.md), run as shown.
+pbrcheck_test(docs_test docs_test.cpp)
+add_dependencies(docs_test pbrcheck)
+set_tests_properties(docs_test PROPERTIES TIMEOUT 1800)

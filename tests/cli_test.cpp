@@ -61,8 +61,7 @@ TEST_F(Cli, JsonResultIsWrittenWhole) {
 TEST_F(Cli, ValidateChecksAWholeFrame) {
   const auto r = runPbrcheck("validate --count 20000 --no-ibl --json " + path("result.json"));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("== Frame: every pixel against the reference =="), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("== Frame =="), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("frame "), std::string::npos) << r.out;
   const auto doc = test::readResult(path("result.json"));
   const check::StageResult* frame = doc.stage("frame");

@@ -13,7 +13,7 @@ option(PBRCHECK_LONG_TESTS "Register the long sweeps (ctest -L long)" ON)
 option(PBRCHECK_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PBRCHECK_FUZZ "Build the libFuzzer targets of fuzz/ (clang; ctest -L fuzz)" OFF)
 
-# --- Sanitizers (CMakePresets.json: presets asan and fuzz; README, "Sanitizers and fuzzing") ---
+# --- Sanitizers (CMakePresets.json: presets asan and fuzz; docs/TESTING.md, "Sanitizers and fuzzing") ---
 # Flags for every target defined below. Debian's libraries (OpenImageIO, oneTBB, Mesa, ...) are not
 # instrumented; ASan still checks their heap through its malloc.
 if(PBRCHECK_SANITIZE OR PBRCHECK_FUZZ)

@@ -1,10 +1,10 @@
 // pbrcheck production BRDF: Cook-Torrance (GGX D, Smith-Schlick G, Schlick F) with a Lambert
 // diffuse lobe in the metalness workflow, lit by a point light.
 //
-// This file is included, unchanged, by the validation kernels (gpu/kernels/) and by the frame
+// This file is included, unchanged, by the validation kernels (check/kernels/) and by the frame
 // renderer. Its double-precision twin is reference/ (same names: D_GGX, G_Smith, F_Schlick, ...).
 // A shader of your own validated with `pbrcheck validate --brdf FILE` provides the same entry
-// points (see README, "Bring your own shader").
+// points (see docs/BRING_YOUR_OWN_SHADER.md).
 //
 // Guards (BrdfModel in reference/brdf_model.h holds the same numbers):
 //   D_GGX and G_Smith clamp perceptual roughness to MIN_ROUGHNESS; NoV is clamped to [MIN_NOV, 1];

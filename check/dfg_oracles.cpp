@@ -56,7 +56,8 @@ std::vector<Measurement> dfgOracles(const Image& lut, const DfgOracleThresholds&
   std::snprintf(smooth, sizeof smooth, "at roughness %.3g (the smoothest row)",
                 0.5 / std::max(lut.height, 1));
   return {
-      {group, "DFG table: max A + B (energy: at most 1)", sum.value, t.max_sum, sum.where},
+      {group, "DFG table: max A + B - 1 (energy: A + B at most 1)", sum.value - 1.0,
+       t.max_sum_excess, sum.where},
       {group, "DFG table: largest negative A or B", negative.value, t.max_negative, negative.where},
       {group, std::string("DFG table: max |A + B - 1| ") + smooth, smooth_sum.value,
        t.smooth_sum_dev, smooth_sum.where},

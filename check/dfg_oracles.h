@@ -1,6 +1,7 @@
 // Properties every split-sum DFG table must have, measured on the GPU's table: accuracy
 // measurements of the IBL stage with thresholds in ibl/accuracy_thresholds.json.
-//   A + B <= 1 (a white surface reflects at most what it receives) and A, B >= 0;
+//   A + B <= 1 (a white surface reflects at most what it receives: measured as the excess over 1,
+//   which the GPU's fp32 estimate may have) and A, B >= 0;
 //   at the smallest roughness A + B -> 1 and A -> 1 - (1 - NoV)^5 (Schlick's Fresnel of a mirror);
 //   Karis 2014's mobile fit agrees to its own accuracy (it strays by up to 0.18 at high
 //   roughness: tests/dfg_test.cpp).
@@ -14,7 +15,7 @@
 namespace pbrcheck::check {
 
 struct DfgOracleThresholds {
-  double max_sum = 0.0;             // max A + B
+  double max_sum_excess = 0.0;      // max A + B - 1
   double max_negative = 0.0;        // max(0, -min(A, B))
   double smooth_sum_dev = 0.0;      // max |A + B - 1| in the smoothest row
   double smooth_schlick_dev = 0.0;  // max |A - (1 - (1 - NoV)^5)| in the smoothest row

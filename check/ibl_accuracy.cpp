@@ -247,7 +247,7 @@ AccuracyThresholds loadAccuracyThresholds() {
   const JsonReader r(j, path.string());
   r.requireObject({"about", "dfg_max_abs", "prefiltered_rms_rel", "irradiance_rms_rel",
                    "irradiance_max_rel", "split_sum_max_rel", "furnace_compensated_max_dev",
-                   "furnace_single_max_abs", "dfg_oracle_max_sum", "dfg_oracle_max_negative",
+                   "furnace_single_max_abs", "dfg_oracle_max_sum_excess", "dfg_oracle_max_negative",
                    "dfg_oracle_smooth_sum_dev", "dfg_oracle_smooth_schlick_dev",
                    "dfg_oracle_karis_mean", "dfg_oracle_karis_max"});
   AccuracyThresholds t;
@@ -259,7 +259,7 @@ AccuracyThresholds loadAccuracyThresholds() {
   t.furnace_compensated_max_dev = r["furnace_compensated_max_dev"].number(0.0, 1.0);
   t.furnace_single_max_abs = r["furnace_single_max_abs"].number(0.0, 1.0);
   auto& o = t.dfg_oracles;
-  o.max_sum = r["dfg_oracle_max_sum"].number(0.0, 2.0);
+  o.max_sum_excess = r["dfg_oracle_max_sum_excess"].number(0.0, 1.0);
   o.max_negative = r["dfg_oracle_max_negative"].number(0.0, 1.0);
   o.smooth_sum_dev = r["dfg_oracle_smooth_sum_dev"].number(0.0, 1.0);
   o.smooth_schlick_dev = r["dfg_oracle_smooth_schlick_dev"].number(0.0, 1.0);

@@ -136,7 +136,9 @@ void addSplitSum(StageResult& r, const IblStageOptions& o, const ref::BrdfModel&
               {}};
   std::vector<std::string> envs = o.split_sum_environments;
   envs.push_back("builtin:white");
-  Measurement worst{"", "split-sum max relative error", 0.0, threshold, ""};
+  std::string all;
+  for (const auto& spec : o.split_sum_environments) all += (all.empty() ? "" : ", ") + spec;
+  Measurement worst{all, "split-sum max relative error", 0.0, threshold, ""};
   for (const auto& spec : envs) {
     progress.relabel("IBL accuracy: split sum over " + spec);
     for (const auto& e : measureSplitSum(images(spec), spec, o.accuracy_bake.dfg_geometry, model)) {

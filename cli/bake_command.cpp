@@ -80,6 +80,7 @@ int runBake(const BakeOptions& o) {
     throw InputError("--dfg-form " + o.dfg_form + ": expected single or multiscatter");
   if (const auto problem = p.validate(); !problem.empty()) throw InputError("bake: " + problem);
 
+  reports::checkOutputFolder(o.output, "-o");
   const Image env = ibl::loadEnvironment(o.environment);  // input errors before the GPU
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
   if (!o.quiet)

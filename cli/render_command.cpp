@@ -13,6 +13,7 @@
 #include "reports/pixel_probe.h"
 #include "reports/result_files.h"
 #include "reports/terminal.h"
+#include "util/stopwatch.h"
 
 namespace pbrcheck::cli {
 
@@ -90,6 +91,7 @@ void checkOutput(const std::string& output) {
 // error.exr and error.png (its heat map).
 check::ResultDocument checkRendered(render::Renderer& renderer, const render::Frame& recorded,
                                     const check::Provenance& provenance) {
+  const util::Stopwatch clock;
   check::FrameComparison cmp = check::checkFrame(recorded, renderer);
   check::StageImage heat;
   heat.id = "error_heat_map";
@@ -104,6 +106,7 @@ check::ResultDocument checkRendered(render::Renderer& renderer, const render::Fr
                                renderer.scene())},
       {}};
   checked.stages[0].images.push_back(std::move(heat));
+  checked.stages[0].timing = {clock.seconds(), {{"pixel check", clock.seconds()}}};
   return checked;
 }
 

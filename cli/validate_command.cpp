@@ -126,8 +126,8 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
                   "and the images of the checks (the split-sum table, the prefiltered levels, "
                   "the checked frame and its reference and error)");
   sub->add_option("--brdf", o.brdf_file,
-                  "Validate this GLSL file instead of brdf/brdf.glsl (README: \"Bring your own "
-                  "shader\")");
+                  "Validate this GLSL file instead of brdf/brdf.glsl "
+                  "(docs/BRING_YOUR_OWN_SHADER.md)");
   sub->add_flag("--mutants", o.mutants,
                 "Also run every seeded shader bug of brdf/mutants.json and print the mutation "
                 "score");

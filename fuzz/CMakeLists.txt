@@ -2,7 +2,7 @@
 # of its entry point and the libraries those need, with -fsanitize=fuzzer,address,undefined (the
 # root CMakeLists.txt instruments the libraries with fuzzer-no-link). `cmake --build --preset fuzz`
 # builds them (target `fuzzers`); `ctest -L fuzz` runs each for PBRCHECK_FUZZ_SECONDS over a copy
-# of its seed corpus (fuzz/corpus/NAME) and prints the executions. See README, "Sanitizers and
+# of its seed corpus (fuzz/corpus/NAME) and prints the executions. See docs/TESTING.md, "Sanitizers and
 # fuzzing".
 set(PBRCHECK_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzzer runs under ctest -L fuzz")
 

@@ -17,11 +17,11 @@ std::string sci(double x) {
   return buf;
 }
 
-// A measurement to 4 significant digits: a threshold is often the value plus a little.
-std::string figure(double x) {
+// A measurement to 4 significant digits, or 7 where it is within 1e-3 of its threshold.
+std::string figure(double x, int digits = 4) {
   if (!std::isfinite(x)) return sci(x);
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
   return buf;
 }
 
@@ -85,9 +85,11 @@ void printMeasurements(std::ostream& out, const check::StageResult& s) {
       group = m.group;
       if (!group.empty()) out << " " << group << ":\n";
     }
-    const std::string threshold = m.threshold ? "<= " + figure(*m.threshold) : "";
+    const int digits =
+        m.threshold && std::abs(m.value - *m.threshold) < 1e-3 * std::abs(*m.threshold) ? 7 : 4;
+    const std::string threshold = m.threshold ? "<= " + figure(*m.threshold, digits) : "";
     std::snprintf(line, sizeof line, "  %-72s %11s %14s  %-5s %s\n", m.name.c_str(),
-                  figure(m.value).c_str(), threshold.c_str(),
+                  figure(m.value, digits).c_str(), threshold.c_str(),
                   m.threshold ? (m.pass() ? "pass" : "FAIL") : "", m.where.c_str());
     out << line;
   }

@@ -130,7 +130,7 @@ const char* name(Gamma g);
 
 // --- Files ----------------------------------------------------------------------------------
 //
-// A scene file is JSON (README, "Scenes"). Parsing is strict: an unknown key, a wrong type, a bad
+// A scene file is JSON (docs/FRAMES.md, "Scene files"). Parsing is strict: an unknown key, a wrong type, a bad
 // value (roughness outside [0, 1], fovy of 0 or 180, near >= far, a non-positive size, ...), a
 // duplicate entity name, or a file that does not exist is an InputError that names the scene file
 // and the JSON path ("lab.json: /entities/2/material/maps/normal/file: no such file ...").

@@ -84,7 +84,7 @@ pbrcheck_test(watchdog_test watchdog_test.cpp)
 add_dependencies(watchdog_test pbrcheck)
 
 # The unit tests: no GPU, no EGL context, no pbrcheck binary (ctest -L unit; what CI runs under
-# AddressSanitizer + UndefinedBehaviorSanitizer, README "Sanitizers and fuzzing").
+# AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test reciprocity_test white_furnace_test
     glsl_float_test shader_source_test sweep_test term_stats_test chi2_test scene_test mesh_test
     textures_test bench_compare_test dfg_test cubemap_test irradiance_test environment_test

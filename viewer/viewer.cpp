@@ -179,7 +179,7 @@ std::vector<Preset> texturePresets() {
   return out;
 }
 
-constexpr int kPanelWidth = 380, kMinHeight = 720;  // README "Viewer"
+constexpr int kPanelWidth = 380, kMinHeight = 720;  // docs/VIEWER.md
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

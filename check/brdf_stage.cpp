@@ -53,16 +53,9 @@ StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
     progress.finish();
   }
   r.timing.phases.push_back({"sweep", clock.seconds()});
-  if (o.mutants) {
-    const util::Stopwatch mutants_clock;
-    progress.start("BRDF mutants", static_cast<int64_t>(o.mutants->mutants.size()));
-    for (const auto& m : o.mutants->mutants) {
-      r.mutants.push_back(runMutant(o.brdf, m, o.sweep, o.model));
-      progress.advance();
-    }
-    progress.finish();
-    r.timing.phases.push_back({"mutants", mutants_clock.seconds()});
-  }
+  if (o.mutants)
+    runMutants(r, o.mutants->mutants, "BRDF mutants", "mutants", progress,
+               [&](const Mutant& m) { return runMutant(o.brdf, m, o.sweep, o.model); });
   r.timing.seconds = clock.seconds();
   return r;
 }

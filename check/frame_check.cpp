@@ -263,15 +263,6 @@ class PixelCheck {
   const Vec3<G> camera_, view_direction_;
 };
 
-Image blankImage(int w, int h, int channels) {
-  Image im;
-  im.width = w;
-  im.height = h;
-  im.channels = channels;
-  im.pixels.assign(static_cast<size_t>(w) * h * channels, 0.0f);
-  return im;
-}
-
 }  // namespace
 
 FrameComparison checkFrame(const render::Frame& f, const render::Renderer& renderer,
@@ -280,8 +271,8 @@ FrameComparison checkFrame(const render::Frame& f, const render::Renderer& rende
   const int w = f.width, h = f.height;
   FrameComparison out;
   out.pixels = int64_t{w} * h;
-  out.error = blankImage(w, h, 1);
-  out.reference = blankImage(w, h, 3);
+  out.error = Image::zeros(w, h, 1);
+  out.reference = Image::zeros(w, h, 3);
   std::vector<TermAccumulator> rows = makeRows();
   accumulateInOrder(rows, out.pixels, 1024, PixelCheck(f, renderer, model, out));
   for (const auto& a : rows) {

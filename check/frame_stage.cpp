@@ -125,17 +125,9 @@ StageResult runFrameStage(const FrameStageOptions& o, util::Progress& progress) 
   progress.advance();
   progress.finish();
   r.timing.phases.push_back({"pixel check", clock.seconds()});
-  if (o.mutants) {
-    const util::Stopwatch mutants_clock;
-    const MutantSet set = loadMutants(frameMutantsFile());
-    progress.start("frame mutants", static_cast<int64_t>(set.mutants.size()));
-    for (const auto& m : set.mutants) {
-      r.mutants.push_back(runFrameMutant(m, s, o.renderer, o.model));
-      progress.advance();
-    }
-    progress.finish();
-    r.timing.phases.push_back({"mutants", mutants_clock.seconds()});
-  }
+  if (o.mutants)
+    runMutants(r, loadMutants(frameMutantsFile()).mutants, "frame mutants", "mutants", progress,
+               [&](const Mutant& m) { return runFrameMutant(m, s, o.renderer, o.model); });
   r.timing.seconds = clock.seconds();
   return r;
 }

@@ -306,15 +306,6 @@ Row irradianceRow(const BakeRows& c) {
   }));
 }
 
-Image blank(int w, int h, int channels) {
-  Image im;
-  im.width = w;
-  im.height = h;
-  im.channels = channels;
-  im.pixels.assign(static_cast<size_t>(w) * h * channels, 0.0f);
-  return im;
-}
-
 // The DFG table, with the reference table and the per-texel error as images.
 Row dfgRow(const BakeRows& c, BakeComparison& out) {
   const auto& env = c.b.env;
@@ -340,8 +331,8 @@ Row dfgRow(const BakeRows& c, BakeComparison& out) {
                         r[0] = ms ? AB.y : AB.x;
                         r[1] = ms ? AB.x + AB.y : AB.y;
                       });
-  out.dfg_reference = blank(w, h, 3);
-  out.dfg_error = blank(w, h, 1);
+  out.dfg_reference = Image::zeros(w, h, 3);
+  out.dfg_error = Image::zeros(w, h, 1);
   const TermAccumulator acc =
       accumulate("integrateDFG", {"x", "y"}, int64_t{w} * h, [&](int64_t k, TermAccumulator& a) {
         const glm::vec4& g = env[static_cast<size_t>(L.dfg.offset + k)];

@@ -309,16 +309,11 @@ StageResult runIblStage(const IblStageOptions& o, const ref::BrdfModel& model,
   r.timing.phases.push_back({"accuracy", accuracy_clock.seconds()});
 
   if (o.mutants && !o.equivalence_environments.empty()) {
-    const util::Stopwatch mutants_clock;
     const std::string& spec = o.equivalence_environments.front();
-    const MutantSet set = loadMutants(shippedIblMutantsFile());
-    progress.start("IBL mutants", static_cast<int64_t>(set.mutants.size()));
-    for (const auto& m : set.mutants) {
-      r.mutants.push_back(runIblMutant(m, images(spec), o.equivalence_bake, samples, cache, model));
-      progress.advance();
-    }
-    progress.finish();
-    r.timing.phases.push_back({"mutants on " + spec, mutants_clock.seconds()});
+    runMutants(r, loadMutants(shippedIblMutantsFile()).mutants, "IBL mutants", "mutants on " + spec,
+               progress, [&](const Mutant& m) {
+                 return runIblMutant(m, images(spec), o.equivalence_bake, samples, cache, model);
+               });
   }
   r.timing.seconds = clock.seconds();
   return r;

@@ -18,6 +18,8 @@
 #include "check/mutant.h"
 #include "check/term_stats.h"
 #include "io/image_io.h"
+#include "util/progress.h"
+#include "util/stopwatch.h"
 
 namespace pbrcheck::check {
 
@@ -126,6 +128,21 @@ struct StageResult {
 MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows);
 // A mutant that does not compile: the validator cannot have caught it.
 MutantOutcome uncompiledMutant(const Mutant& mutant, const std::string& log);
+
+// Each mutant through `run(mutant) -> MutantOutcome` into `stage.mutants`, as a progress phase
+// `label` and the timing phase `phase`.
+template <class Run>
+void runMutants(StageResult& stage, const std::vector<Mutant>& mutants, const std::string& label,
+                const std::string& phase, util::Progress& progress, Run&& run) {
+  const util::Stopwatch clock;
+  progress.start(label, static_cast<int64_t>(mutants.size()));
+  for (const auto& m : mutants) {
+    stage.mutants.push_back(run(m));
+    progress.advance();
+  }
+  progress.finish();
+  stage.timing.phases.push_back({phase, clock.seconds()});
+}
 
 // A row from an accumulator; `where(sample)` names the worst value's place.
 template <class Where>

@@ -113,7 +113,6 @@ class ProgressReporter : public benchmark::BenchmarkReporter {
 // --quick: the cost of each map at one roughness and resolution, and of every map against pixels.
 constexpr const char* kQuickFilter = "Frame/[a-z]+/r0\\.50/640x360|Frame/all/r0\\.50/";
 
-
 }  // namespace
 
 void addBenchCommand(CLI::App& app, BenchOptions& o) {

@@ -18,6 +18,11 @@ struct Image {
   int width = 0, height = 0, channels = 0;
   std::vector<float> pixels;  // width * height * channels
 
+  // width x height x channels zeros.
+  static Image zeros(int w, int h, int c) {
+    return {w, h, c, std::vector<float>(static_cast<size_t>(w) * h * c, 0.0f)};
+  }
+
   float& at(int x, int y, int c) {
     return pixels[(static_cast<size_t>(y) * width + x) * channels + c];
   }

@@ -24,7 +24,6 @@ th { background: #f0f2f5; }
 td.pass { color: #16743a; font-weight: bold; } td.fail { color: #b3261e; font-weight: bold; }
 p.verdict { font-size: 16px; font-weight: bold; } p.verdict.pass { color: #16743a; } p.verdict.fail { color: #b3261e; }
 p.note { color: #5b6270; font-size: 12px; }
-tr.slower td { color: #b3261e; } tr.faster td { color: #0b7285; }
 .row { display: flex; flex-wrap: wrap; gap: 12px; align-items: flex-start; }
 figure { margin: 6px 0; } figure img { max-width: 100%; border: 1px solid #dde0e6; }
 figcaption { font-size: 12px; color: #5b6270; max-width: 640px; }

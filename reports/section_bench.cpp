@@ -1,5 +1,5 @@
 // Frame cost: each map's cost relative to no maps, cost against resolution, every benchmark's
-// median; with two sets, the deltas from A to B by pbrcheck bench's own rule (bench/compare.h).
+// median; with two sets, both medians side by side (the verdict on a change is bench --baseline's).
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -139,37 +139,26 @@ void resolutionCost(Page& page, const Runs& runs, const std::vector<std::optiona
   page.table(t);
 }
 
-// The deltas from A to B, Google Benchmark's compare.py colours (red above +5%, cyan below -7%),
-// the verdict by pbrcheck bench's rule.
+// The medians of A and B side by side. Whether a change is a regression is a verdict, and the
+// report makes none: pbrcheck bench --baseline decides (bench/compare.h).
 void deltas(Page& page, const Matrix& a, const Matrix& b) {
   page.heading("B against A");
-  const auto deltas = bench::compareRuns(*a.runs, *b.runs);
-  int regressions = 0;
-  for (const auto& d : deltas) regressions += d.regression ? 1 : 0;
-  page.para(std::to_string(deltas.size()) + " benchmarks, " + std::to_string(regressions) +
-            " regressed (two-sided Mann-Whitney U at alpha 0.05 and a change of the median beyond "
-            "5%). Colours as Google Benchmark's compare.py: red slower by more than 5%, cyan "
-            "faster by more than 7%.");
+  page.para(
+      "The median frame time of each benchmark in both runs and their ratio. Whether a change is "
+      "a regression is for pbrcheck bench to decide: run it with --baseline A's JSON (a "
+      "Mann-Whitney U test over the repetitions and a minimum change); this report computes no "
+      "verdict.");
   HtmlTable t;
   t.cls = "deltas";
-  t.head = {"benchmark", "A (ms)", "B (ms)", "change", "p-value", "verdict"};
-  for (const auto& d : deltas) {
-    const char* cls = d.missing                   ? ""
-                      : d.relative_change > 0.05  ? "slower"
-                      : d.relative_change < -0.07 ? "faster"
-                                                  : "";
-    const std::string verdict = d.missing       ? "missing"
-                                : d.regression  ? "REGRESSION"
-                                : d.improvement ? "improvement"
-                                : d.too_few     ? "too few repetitions"
-                                                : "";
-    t.add({{d.name, ""},
-           {format(d.baseline_median_ns / 1e6), ""},
-           {format(d.current_median_ns / 1e6), ""},
-           {d.missing ? "" : html::percent(d.relative_change), ""},
-           {d.missing ? "" : format(d.p_value), ""},
-           {verdict, ""}},
-          cls);
+  t.head = {"benchmark", "A (ms)", "B (ms)", "B / A"};
+  std::set<std::string> names;
+  for (const auto* m : {&a, &b})
+    for (const auto& [name, r] : *m->runs) names.insert(name);
+  for (const auto& name : names) {
+    const auto ia = a.runs->find(name), ib = b.runs->find(name);
+    const double ma = ia == a.runs->end() ? NAN : bench::median(ia->second.real_ns) / 1e6;
+    const double mb = ib == b.runs->end() ? NAN : bench::median(ib->second.real_ns) / 1e6;
+    t.add({{name, ""}, {format(ma), ""}, {format(mb), ""}, {format(mb / ma), ""}});
   }
   page.table(t);
 }

@@ -129,10 +129,11 @@ TEST_F(Report, TwoResultSetsListTheChangedVerdictsFirst) {
   // B ran no IBL and no frame: those checks are of one run only, not changed verdicts.
   EXPECT_EQ(changed_table.find("Image-based lighting"), std::string::npos);
   EXPECT_NE(html.find("Checks of one run only"), std::string::npos);
-  // The timings side by side with their deltas, coloured the way compare.py colours them.
+  // The timings side by side with their ratios; no regression verdict (that is bench's).
   EXPECT_NE(html.find("B against A"), std::string::npos);
   EXPECT_NE(html.find("Frame/all/r0.50/640x360"), std::string::npos);
   EXPECT_NE(html.find("class=\"deltas\""), std::string::npos);
+  EXPECT_EQ(html.find("REGRESSION"), std::string::npos);
 }
 
 TEST_F(Report, TextIsHtmlEscaped) {

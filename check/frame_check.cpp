@@ -74,17 +74,9 @@ glm::dvec3 fromDepth(const glm::dmat4& inverse_vp, int x, int y, int w, int h, d
 
 }  // namespace
 
-bool FrameComparison::pass() const {
-  for (const auto& r : rows)
-    if (!r.stats.pass()) return false;
-  return true;
-}
+bool FrameComparison::pass() const { return allPass(rows); }
 
-const Row* FrameComparison::find(const std::string& term) const {
-  for (const auto& r : rows)
-    if (r.stats.term == term) return &r;
-  return nullptr;
-}
+const Row* FrameComparison::find(const std::string& term) const { return findRow(rows, term); }
 
 namespace {
 

@@ -82,10 +82,18 @@ std::optional<CheckSummary> StageResult::closest() const {
   return best;
 }
 
-const Row* StageResult::row(std::string_view name, std::string_view group) const {
+bool allPass(const std::vector<Row>& rows) {
+  return std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.pass(); });
+}
+
+const Row* findRow(const std::vector<Row>& rows, std::string_view name, std::string_view group) {
   for (const auto& r : rows)
     if (r.name() == name && (group.empty() || r.group == group)) return &r;
   return nullptr;
+}
+
+const Row* StageResult::row(std::string_view name, std::string_view group) const {
+  return findRow(rows, name, group);
 }
 
 const Measurement* StageResult::measurement(std::string_view name, std::string_view group) const {

@@ -124,6 +124,12 @@ struct StageResult {
   int mutantsCaught() const;
 };
 
+// Whether every row passes, and a row by name (and group, where given): the one implementation,
+// for a StageResult and for the intermediate results that hold rows (check/frame_check.h).
+bool allPass(const std::vector<Row>& rows);
+const Row* findRow(const std::vector<Row>& rows, std::string_view name,
+                   std::string_view group = {});
+
 // A mutant's outcome from the rows a stage computed with it in place.
 MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows);
 // A mutant that does not compile: the validator cannot have caught it.

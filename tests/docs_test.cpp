@@ -158,7 +158,8 @@ TEST_P(Docs, EveryCommandRunsAsShown) {
   const fs::path checkout = scratchCheckout(file.stem().string());
   int ran = 0, dry = 0, skipped = 0;
   for (const auto& c : commands) {
-    if (c.text.find("../shared/assets") != std::string::npos &&
+    const std::string shown = c.env + " " + c.text;  // an assets path may be in either
+    if (shown.find("../shared/assets") != std::string::npos &&
         !fs::exists(checkout / ".." / "shared")) {
       std::cout << file.filename().string() << ":" << c.line << ": skipped, the shared assets ("
                 << sharedAssets().string() << ") are absent: " << c.text << "\n";

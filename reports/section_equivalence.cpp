@@ -12,17 +12,6 @@ namespace {
 
 using html::format;
 
-// The stages with rows, by id in the order first seen, with their title.
-std::vector<std::pair<std::string, std::string>> stagesWithRows(const Runs& runs) {
-  std::vector<std::pair<std::string, std::string>> ids;
-  for (const auto& set : runs.sets)
-    for (const auto& [file, stage] : stagesOf(set))
-      if (!stage->rows.empty() &&
-          std::none_of(ids.begin(), ids.end(), [&](const auto& i) { return i.first == stage->id; }))
-        ids.push_back({stage->id, stage->title});
-  return ids;
-}
-
 std::vector<std::string> groupsOf(const std::vector<const check::StageResult*>& stages) {
   std::vector<std::string> groups;
   for (const auto* s : stages)
@@ -121,7 +110,7 @@ void profilePlots(Page& page, const Runs& runs,
 }  // namespace
 
 void equivalenceSection(Page& page, const Runs& runs) {
-  const auto ids = stagesWithRows(runs);
+  const auto ids = stageIds(runs, [](const check::StageResult& s) { return !s.rows.empty(); });
   if (ids.empty()) return;
   page.section("equivalence", "Equivalence: the GLSL against its double-precision twin");
   page.para(

@@ -8,13 +8,8 @@
 namespace pbrcheck::reports {
 
 void mutantsSection(Page& page, const Runs& runs) {
-  // The stages with mutants, by id in the order first seen.
-  std::vector<std::pair<std::string, std::string>> ids;
-  for (const auto& set : runs.sets)
-    for (const auto& [file, stage] : stagesOf(set))
-      if (!stage->mutants.empty() &&
-          std::none_of(ids.begin(), ids.end(), [&](const auto& i) { return i.first == stage->id; }))
-        ids.push_back({stage->id, stage->title});
+  const auto ids =
+      stageIds(runs, [](const check::StageResult& s) { return !s.mutants.empty(); });
   if (ids.empty()) return;
   page.section("mutants", "Mutants: the checks catch seeded shader bugs");
   page.para(

@@ -20,6 +20,17 @@ StageOf findStage(const ResultSet& set, const std::string& id) {
   return {nullptr, nullptr};
 }
 
+std::vector<StageId> stageIds(const Runs& runs, bool (*has)(const check::StageResult&)) {
+  std::vector<StageId> ids;
+  for (const auto& set : runs.sets)
+    for (const auto& s : stagesOf(set)) {
+      const auto seen = [&](const StageId& i) { return i.first == s.stage->id; };
+      if (has(*s.stage) && std::none_of(ids.begin(), ids.end(), seen))
+        ids.push_back({s.stage->id, s.stage->title});
+    }
+  return ids;
+}
+
 Image toneMapped(Image im) {
   for (float& v : im.pixels) {
     const double x = std::max(0.0f, v) / (1.0 + std::max(0.0f, v));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reports/page.h"
@@ -50,6 +51,9 @@ struct StageOf {
 std::vector<StageOf> stagesOf(const ResultSet& set);
 // A stage of `set` by id (the first), or nulls.
 StageOf findStage(const ResultSet& set, const std::string& id);
+// The stages of every set that `has` holds for: (id, title) by id, in the order first seen.
+using StageId = std::pair<std::string, std::string>;
+std::vector<StageId> stageIds(const Runs& runs, bool (*has)(const check::StageResult&));
 
 // Images for looking at: Reinhard then sRGB (HDR radiance); |a - b| as a magma heat map of
 // log10 over [-6, 0]; an error image as the inferno heat map of check/frame_check.h.

@@ -32,7 +32,7 @@ std::string resolvedText(const BrdfUnderTest& brdf) {
 
 std::vector<TermAccumulator> accumulatorsOf(const BrdfTermLayout& layout) {
   std::vector<TermAccumulator> out;
-  for (const BrdfTerm* t : layout.terms) out.emplace_back(t->name, t->components);
+  for (const BrdfTerm* t : layout.terms) out.emplace_back(t->name, t->components, true);
   return out;
 }
 

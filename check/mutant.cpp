@@ -16,9 +16,14 @@ MutantSet loadMutants(const std::filesystem::path& file) {
   const JsonReader list = r["mutants"];
   for (size_t i = 0; i < list.arraySize(); ++i) {
     const JsonReader m = list.at(i);
-    m.requireObject({"id", "description", "find", "replace", "file"});
+    m.requireObject({"id", "description", "find", "replace", "file", "kind"});
     Mutant mutant{m["id"].string(), m["description"].string(), m["find"].string(),
                   m["replace"].string(), m.has("file") ? m["file"].string() : set.target};
+    if (m.has("kind")) {
+      mutant.kind = m["kind"].string();
+      if (mutant.kind != "gross" && mutant.kind != "systematic")
+        m["kind"].fail("must be \"gross\" or \"systematic\"");
+    }
     if (mutant.find.empty()) m["find"].fail("must not be empty");
     for (const auto& other : set.mutants)
       if (other.id == mutant.id) m["id"].fail("duplicate mutant id \"" + mutant.id + "\"");

@@ -3,6 +3,7 @@
 // must match exactly once). A stage's checks must pass the shipped shaders and fail every mutant.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,6 +15,9 @@ namespace pbrcheck::check {
 struct Mutant {
   std::string id, description, find, replace;
   std::string file;  // the project file it changes ("brdf/brdf.glsl", "ibl/dfg.glsl", ...)
+  // "gross" (a wrong formula, caught value by value) or "systematic" (a constant or scale a few
+  // ULP off, which the bias statistic must catch; docs/TOLERANCES.md).
+  std::string kind = "gross";
 };
 
 struct MutantSet {
@@ -30,7 +34,10 @@ struct MutantOutcome {
   std::vector<std::string> caught_by;  // the failing rows
   int64_t failures = 0;                // failing values over all rows
   double max_bound_ratio = 0.0;        // how far beyond the tolerance the worst value lies
+  double max_bias_ratio = 0.0;         // the largest bias ratio of a row that checks its bias
   bool pass() const { return compiled && caught; }  // the validator did its job
+  // How far past failing it was caught: the larger of the two ratios.
+  double margin() const { return std::max(max_bound_ratio, max_bias_ratio); }
 };
 
 // Strict parse; InputError naming the JSON path on a malformed file.

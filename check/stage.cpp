@@ -34,8 +34,8 @@ std::vector<CheckSummary> StageResult::checks() const {
   using Kind = CheckSummary::Kind;
   std::vector<CheckSummary> out;
   for (const auto& r : rows)
-    out.push_back({Kind::kRow, r.group, r.name(), r.pass(), r.stats.max_bound_ratio,
-                   r.stats.max_bound_ratio, std::nullopt, r.where});
+    out.push_back({Kind::kRow, r.group, r.name(), r.pass(), r.stats.closeness(),
+                   r.stats.closeness(), std::nullopt, r.where});
   for (const auto& m : measurements) {
     if (!m.threshold) continue;
     const double closeness = *m.threshold > 0.0 ? m.value / *m.threshold
@@ -59,8 +59,8 @@ std::vector<CheckSummary> StageResult::checks() const {
         c.pass = false;
         c.closeness = std::numeric_limits<double>::infinity();
         survivors += (survivors.empty() ? "" : ", ") + m.mutant.id;
-      } else if (1.0 / m.max_bound_ratio > c.closeness) {
-        c.closeness = 1.0 / m.max_bound_ratio;
+      } else if (1.0 / m.margin() > c.closeness) {
+        c.closeness = 1.0 / m.margin();
         c.where = "narrowest: " + m.mutant.id;
       }
     }
@@ -128,6 +128,7 @@ MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows) 
       out.caught_by.push_back(r.name());
     out.failures += r.stats.failures;
     out.max_bound_ratio = std::max(out.max_bound_ratio, r.stats.max_bound_ratio);
+    if (r.stats.bias.checked) out.max_bias_ratio = std::max(out.max_bias_ratio, r.stats.bias.ratio);
   }
   out.caught = !out.caught_by.empty();
   return out;

@@ -14,10 +14,16 @@ int64_t ulpDistance(float a, float b) {
   return std::abs(ordered(a) - ordered(b));
 }
 
-TermAccumulator::TermAccumulator(std::string term, std::vector<std::string> components)
+TermAccumulator::TermAccumulator(std::string term, std::vector<std::string> components,
+                                 bool check_bias)
     : histogram_(static_cast<size_t>((kMaxExponent - kMinExponent) * kBinsPerDecade + 2), 0) {
   s_.term = std::move(term);
   s_.components = std::move(components);
+  s_.bias.checked = check_bias;
+}
+
+double TermStats::closeness() const {
+  return bias.checked ? std::max(max_bound_ratio, bias.ratio) : max_bound_ratio;
 }
 
 namespace {
@@ -71,6 +77,20 @@ void TermAccumulator::setProfileContext(double roughness, double NoV) {
   NoV_bin_ = profileBin(NoV);
 }
 
+void TermAccumulator::addToBias(double gpu, ref::GlslFloat r) {
+  // Every operation allows kRoundingBias: no value's bias bound is below it.
+  const double beta = std::max(r.bias / std::abs(r.value), ref::kRoundingBias);
+  if (!(std::abs(r.value) >= kRelativeErrorFloor && beta <= kBiasConditionLimit)) return;
+  const double e = (gpu - r.value) / r.value, w = 1.0 / beta;
+  ++bias_values_;
+  sum_w_ += w;
+  sum_we_ += w * e;
+  sum_w2_ += w * w;
+  sum_w2e_ += w * w * e;
+  sum_w2e2_ += w * w * e * e;
+  sum_wbeta_ += w * beta;
+}
+
 double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {
   const double gpu = gpu_f;
   if (std::isnan(r.bound)) r.bound = INFINITY;  // no bound known: never a failure, counted below
@@ -96,6 +116,7 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
     w.ratio = err / allowed;
     w.relative = err / std::max(std::abs(r.value), kRelativeErrorFloor);
     s_.max_absolute = std::max(s_.max_absolute, err);
+    addToBias(gpu, r);
     if (std::abs(r.value) >= kRelativeErrorFloor && std::abs(r.value) < 3.4e38)
       s_.max_ulp = std::max(s_.max_ulp, ulpDistance(gpu_f, static_cast<float>(r.value)));
   }
@@ -134,6 +155,13 @@ void TermAccumulator::merge(const TermAccumulator& o) {
   if (o.s_.worst.sample >= 0) keepWorse(s_.worst, o.s_.worst, true);
   if (o.s_.worst_relative.sample >= 0) keepWorse(s_.worst_relative, o.s_.worst_relative, false);
   for (size_t b = 0; b < histogram_.size(); ++b) histogram_[b] += o.histogram_[b];
+  bias_values_ += o.bias_values_;
+  sum_w_ += o.sum_w_;
+  sum_we_ += o.sum_we_;
+  sum_w2_ += o.sum_w2_;
+  sum_w2e_ += o.sum_w2e_;
+  sum_w2e2_ += o.sum_w2e2_;
+  sum_wbeta_ += o.sum_wbeta_;
   mergeProfile(s_.by_roughness, o.s_.by_roughness);
   mergeProfile(s_.by_NoV, o.s_.by_NoV);
 }
@@ -153,6 +181,19 @@ TermStats TermAccumulator::finish() const {
     else
       out.p99_relative = std::pow(10.0, kMinExponent + static_cast<double>(b) / kBinsPerDecade);
     break;
+  }
+  BiasStats& b = out.bias;
+  b.values = bias_values_;
+  if (bias_values_ > 0) {
+    b.mean = sum_we_ / sum_w_;
+    // sum w^2 (e - mean)^2 / (sum w)^2, with n / (n - 1) for the mean estimated from the values.
+    const double n = static_cast<double>(bias_values_);
+    const double spread =
+        std::max(0.0, sum_w2e2_ - 2.0 * b.mean * sum_w2e_ + b.mean * b.mean * sum_w2_);
+    b.standard_error = bias_values_ > 1 ? std::sqrt(spread * n / (n - 1.0)) / sum_w_ : INFINITY;
+    b.bound = sum_wbeta_ / sum_w_;
+    b.threshold = b.bound + kBiasStandardErrors * b.standard_error;
+    b.ratio = b.threshold > 0.0 ? std::abs(b.mean) / b.threshold : (b.mean == 0.0 ? 0.0 : INFINITY);
   }
   return out;
 }

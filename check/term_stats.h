@@ -42,6 +42,28 @@ struct ErrorProfile {
   bool empty() const { return values.empty(); }
 };
 
+// The statistical check for small systematic errors (docs/TOLERANCES.md, "Bias"): the mean signed
+// relative error e = (gpu - ref) / ref over a term's well-conditioned values, each weighted by
+// w = 1 / beta, the inverse of its relative bias bound beta (reference/glsl_float.h), against the
+// largest such mean a conforming GPU can give, sum(w beta) / sum(w), plus kBiasStandardErrors of
+// the mean's own standard error. A wrong constant of a few ULP shifts every value one way and
+// fails it, where each value alone stays within its tolerance.
+inline constexpr double kBiasStandardErrors = 6.0;
+// Values whose bias bound exceeds this fraction of themselves (an ill-conditioned point: a clamp
+// at its kink, a cancellation) are left out of the bias statistic; the per-value check covers them.
+inline constexpr double kBiasConditionLimit = 0x1p-16;
+
+struct BiasStats {
+  bool checked = false;  // the stage applies it (validate's BRDF rows)
+  int64_t values = 0;    // the well-conditioned values it is over
+  double mean = 0.0;     // weighted mean of (gpu - ref) / ref
+  double standard_error = 0.0;
+  double bound = 0.0;      // the largest |mean| a conforming GPU may give
+  double threshold = 0.0;  // bound + kBiasStandardErrors x standard_error
+  double ratio = 0.0;      // |mean| / threshold: above 1 fails
+  bool pass() const { return !checked || ratio <= 1.0; }
+};
+
 struct TermStats {
   std::string term;
   std::vector<std::string> components;
@@ -58,15 +80,18 @@ struct TermStats {
   WorstValue worst;              // largest bound ratio
   WorstValue worst_relative;     // largest relative error
   ErrorProfile by_roughness, by_NoV;
+  BiasStats bias;
 
-  bool pass() const { return failures == 0; }
+  bool pass() const { return failures == 0 && bias.pass(); }
+  // How close to failing: the larger of the worst value's err/tol and the bias ratio.
+  double closeness() const;
 };
 
 // Collects comparisons of one term; partial accumulators merge in a fixed order, so parallel
 // evaluation gives the same statistics as serial.
 class TermAccumulator {
  public:
-  TermAccumulator(std::string term, std::vector<std::string> components);
+  TermAccumulator(std::string term, std::vector<std::string> components, bool check_bias = false);
   // Returns |gpu - ref| / tolerance (0 where both are the same non-finite value, inf where only
   // one is non-finite).
   double add(int64_t sample, int component, float gpu, ref::GlslFloat ref);
@@ -74,10 +99,14 @@ class TermAccumulator {
   // (values added before any call are left out of them).
   void setProfileContext(double roughness, double NoV);
   void merge(const TermAccumulator& later);
-  TermAccumulator emptyCopy() const { return TermAccumulator(s_.term, s_.components); }
+  TermAccumulator emptyCopy() const {
+    return TermAccumulator(s_.term, s_.components, s_.bias.checked);
+  }
   TermStats finish() const;
 
  private:
+  void addToBias(double gpu, ref::GlslFloat r);
+
   TermStats s_;
   int64_t samples_ = 0;  // distinct configurations added (they arrive in order)
   int64_t last_sample_ = -1;
@@ -86,6 +115,10 @@ class TermAccumulator {
   static constexpr int kBinsPerDecade = 64;
   static constexpr int kMinExponent = -16, kMaxExponent = 4;
   std::vector<int64_t> histogram_;
+  // Sums over the bias statistic's values of w, w e, w^2, w^2 e, w^2 e^2 and w beta.
+  int64_t bias_values_ = 0;
+  double sum_w_ = 0.0, sum_we_ = 0.0, sum_w2_ = 0.0, sum_w2e_ = 0.0, sum_w2e2_ = 0.0,
+         sum_wbeta_ = 0.0;
   int roughness_bin_ = -1, NoV_bin_ = -1;
 };
 

@@ -23,6 +23,18 @@
 // bound on |fp32 result - value|, from first-order forward error analysis in which monotone
 // functions propagate input intervals exactly. Literals enter with their own rounding to float
 // (0.04 is not a float); inputs read from float data enter with bound 0.
+//
+// `bias` bounds the systematic part of that error, |E[fp32 result] - value|, the mean over
+// inputs that vary (a sweep), which the statistical check of docs/TOLERANCES.md compares with the
+// mean signed error. A correctly rounded + - * (round to nearest) is unbiased where its exact
+// result falls anywhere within a ULP, whatever the order or the fma contraction; inputs with a
+// structure (an exact float plus a term below half its ULP, which always rounds back down) make
+// its mean error a small fraction of its bound, allowed as kRoundingBias. An operation that GLSL
+// only bounds in ULP (/, inversesqrt, sqrt, exp2, log2, pow, the trigonometric functions) may be
+// off by its whole allowance in one direction on every input, and so may the rounding of a literal
+// to float and the flush of a denormal to zero: they add their bound to the bias. Errors carried in
+// propagate to first order by the derivative, and to second order by the curvature over the input's
+// interval (E[f(x + e)] - f(x) ~ f''(x) E[e^2] / 2).
 #pragma once
 
 #include <algorithm>
@@ -38,17 +50,27 @@ inline constexpr double kFltMin = 0x1p-126;       // smallest normal float (flus
 // Bound for an error of `n` ULP on a result of magnitude |x|.
 inline double ulps(double n, double x) { return n * (kUlpScale * std::abs(x) + kFltMin); }
 
+// The mean rounding error allowed a correctly rounded operation over a sweep: 1/8 of its bound.
+// Measured: the f0 + (f90 - f0) x^5 of the shipped F_Schlick(f90), whose x^5 is often below half a
+// ULP of f0, has a mean of 0.02 u (docs/TOLERANCES.md).
+inline constexpr double kRoundingBias = kUnitRoundoff / 8.0;
+
 struct GlslFloat {
   double value;  // uninitialised by default, like a float (glm's vector unions need that)
   double bound;
+  double bias;  // <= bound
 
   GlslFloat() = default;
-  // A constant of the shader or an input: its only error is its own rounding to float.
-  GlslFloat(double c) : value(c), bound(std::abs(static_cast<double>(static_cast<float>(c)) - c)) {}
-  static GlslFloat withBound(double v, double b) {
+  // A constant of the shader or an input: its only error is its own rounding to float, the same
+  // on every evaluation.
+  GlslFloat(double c)
+      : value(c), bound(std::abs(static_cast<double>(static_cast<float>(c)) - c)), bias(bound) {}
+  // A value with an error bound `b`, all of which may be systematic unless `systematic` says less.
+  static GlslFloat withBound(double v, double b, double systematic = INFINITY) {
     GlslFloat r;
     r.value = v;
     r.bound = b;
+    r.bias = std::min(b, systematic);
     return r;
   }
 };
@@ -62,13 +84,24 @@ double propagateMonotone(F f, double v, double b, double lo_domain = -INFINITY) 
   return std::max(std::abs(a - fv), std::abs(c - fv));
 }
 
-inline GlslFloat operator-(GlslFloat a) { return GlslFloat::withBound(-a.value, a.bound); }
+// The bias that a smooth monotone f carries over from x: its input bias through the slope, plus
+// the curvature over the input's interval, |f(v + b) + f(v - b) - 2 f(v)| / 2 (second order).
+template <class F>
+double propagateBias(F f, GlslFloat x, double lo_domain = -INFINITY) {
+  const double first = propagateMonotone(f, x.value, x.bias, lo_domain);
+  const double lo = std::max(x.value - x.bound, lo_domain);
+  const double curvature = std::abs(f(x.value + x.bound) + f(lo) - 2.0 * f(x.value)) / 2.0;
+  return first + curvature;
+}
+
+inline GlslFloat operator-(GlslFloat a) { return GlslFloat::withBound(-a.value, a.bound, a.bias); }
 
 inline GlslFloat operator+(GlslFloat a, GlslFloat b) {
   // u(|a|+|b|) rather than u|a+b|: a sum that cancels keeps the rounding error of its terms.
   const double v = a.value + b.value;
   return GlslFloat::withBound(
-      v, a.bound + b.bound + kUnitRoundoff * (std::abs(a.value) + std::abs(b.value)) + kFltMin);
+      v, a.bound + b.bound + kUnitRoundoff * (std::abs(a.value) + std::abs(b.value)) + kFltMin,
+      a.bias + b.bias + kRoundingBias * (std::abs(a.value) + std::abs(b.value)) + kFltMin);
 }
 inline GlslFloat operator-(GlslFloat a, GlslFloat b) { return a + (-b); }
 
@@ -80,7 +113,11 @@ inline GlslFloat operator*(GlslFloat a, GlslFloat b) {
   const double v = a.value * b.value;
   const double prop = scaleBound(std::abs(a.value), b.bound) +
                       scaleBound(std::abs(b.value), a.bound) + scaleBound(a.bound, b.bound);
-  return GlslFloat::withBound(v, prop + kUnitRoundoff * (std::abs(v) + prop) + kFltMin);
+  // E[(a + ea)(b + eb)] - ab = a E[eb] + b E[ea] + E[ea eb], the last at most |ea| |eb|.
+  const double bias = scaleBound(std::abs(a.value), b.bias) +
+                      scaleBound(std::abs(b.value), a.bias) + scaleBound(a.bound, b.bound);
+  return GlslFloat::withBound(v, prop + kUnitRoundoff * (std::abs(v) + prop) + kFltMin,
+                              bias + kRoundingBias * std::abs(v) + kFltMin);
 }
 
 inline GlslFloat operator/(GlslFloat a, GlslFloat b) {
@@ -88,7 +125,12 @@ inline GlslFloat operator/(GlslFloat a, GlslFloat b) {
   const double denom = std::abs(b.value) - b.bound;
   if (!(denom > 0.0)) return GlslFloat::withBound(q, INFINITY);  // divisor may be zero: no bound
   const double prop = (a.bound + scaleBound(std::abs(q), b.bound)) / denom;
-  return GlslFloat::withBound(q, prop + ulps(2.5, std::abs(q) + prop));
+  const double own = ulps(2.5, std::abs(q) + prop);
+  // 1 / (b + e) = (1 / b)(1 - e / b + e^2 / b^2 ...): the bias of a over b, of b times q / b,
+  // and the second-order (eb / b)^2 q and ea eb / b^2.
+  const double second = (scaleBound(std::abs(q), b.bound) + a.bound) * b.bound / (denom * denom);
+  const double bias = (a.bias + scaleBound(std::abs(q), b.bias)) / denom + second;
+  return GlslFloat::withBound(q, prop + own, bias + own);
 }
 
 inline GlslFloat& operator+=(GlslFloat& a, GlslFloat b) { return a = a + b; }
@@ -106,12 +148,20 @@ inline bool operator==(GlslFloat a, GlslFloat b) { return a.value == b.value; }
 inline bool operator!=(GlslFloat a, GlslFloat b) { return a.value != b.value; }
 
 // Exact operations (GLSL: min, max, clamp, abs are exact); 1-Lipschitz, so the interval maps.
-inline GlslFloat abs(GlslFloat a) { return GlslFloat::withBound(std::abs(a.value), a.bound); }
+// Near their kinks (|a| within its bound of 0; a and b within their bounds of each other) they
+// can turn a symmetric error into a one-sided one: the bias there is the whole bound.
+inline GlslFloat abs(GlslFloat a) {
+  const bool near_kink = std::abs(a.value) <= a.bound;
+  return GlslFloat::withBound(std::abs(a.value), a.bound, near_kink ? a.bound : a.bias);
+}
 inline GlslFloat max(GlslFloat a, GlslFloat b) {
   const double v = std::max(a.value, b.value);
   const double hi = std::max(a.value + a.bound, b.value + b.bound);
   const double lo = std::max(a.value - a.bound, b.value - b.bound);
-  return GlslFloat::withBound(v, std::max(hi - v, v - lo));
+  const double bound = std::max(hi - v, v - lo);
+  const bool near_kink = std::abs(a.value - b.value) <= a.bound + b.bound;
+  const double bias = near_kink ? bound : (a.value > b.value ? a.bias : b.bias);
+  return GlslFloat::withBound(v, bound, bias);
 }
 inline GlslFloat min(GlslFloat a, GlslFloat b) { return -max(-a, -b); }
 
@@ -121,39 +171,43 @@ inline GlslFloat inversesqrt(GlslFloat x) {
       x.value - x.bound > 0.0
           ? propagateMonotone([](double t) { return 1.0 / std::sqrt(t); }, x.value, x.bound)
           : INFINITY;
-  return GlslFloat::withBound(v, prop + ulps(2.0, v + prop));
+  const double spec = ulps(2.0, v + prop);
+  const double bias =
+      std::isfinite(prop) ? propagateBias([](double t) { return 1.0 / std::sqrt(t); }, x) : prop;
+  return GlslFloat::withBound(v, prop + spec, bias + spec);
 }
 
 inline GlslFloat sqrt(GlslFloat x) {
+  const auto f = [](double t) { return std::sqrt(t); };
   const double v = std::sqrt(x.value);
-  const double prop =
-      propagateMonotone([](double t) { return std::sqrt(t); }, x.value, x.bound, 0.0);
-  return GlslFloat::withBound(v, prop + ulps(4.5, v + prop));
+  const double prop = propagateMonotone(f, x.value, x.bound, 0.0);
+  const double spec = ulps(4.5, v + prop);
+  return GlslFloat::withBound(v, prop + spec, propagateBias(f, x, 0.0) + spec);
 }
 
 inline GlslFloat exp2(GlslFloat x) {
+  const auto f = [](double t) { return std::exp2(t); };
   const double v = std::exp2(x.value);
-  const double prop = propagateMonotone([](double t) { return std::exp2(t); }, x.value, x.bound);
+  const double prop = propagateMonotone(f, x.value, x.bound);
   const double spec = v == 0.0 ? kFltMin : ulps(3.0 + 2.0 * std::abs(x.value), v + prop);
-  return GlslFloat::withBound(v, prop + spec);
+  return GlslFloat::withBound(v, prop + spec, propagateBias(f, x) + spec);
 }
 
 inline GlslFloat log2(GlslFloat x) {
+  const auto f = [](double t) { return std::log2(t); };
   const double v = std::log2(x.value);
-  const double prop =
-      x.value - x.bound > 0.0
-          ? propagateMonotone([](double t) { return std::log2(t); }, x.value, x.bound)
-          : INFINITY;
+  const double prop = x.value - x.bound > 0.0 ? propagateMonotone(f, x.value, x.bound) : INFINITY;
   const double spec = (x.value >= 0.5 && x.value <= 2.0) ? 0x1p-21 : ulps(3.0, std::abs(v));
-  return GlslFloat::withBound(v, prop + spec);
+  const double bias = std::isfinite(prop) ? propagateBias(f, x) : prop;
+  return GlslFloat::withBound(v, prop + spec, bias + spec);
 }
 
 // pow(x, y) for a constant exponent y > 0 and x >= 0, as GLSL defines it: exp2(y * log2(x)).
 // Written out here so that x -> 0 (log2 -> -inf, result -> 0) stays finite in the bound.
 inline GlslFloat pow(GlslFloat x, GlslFloat y) {
+  const auto f = [&](double t) { return std::pow(t, y.value); };
   const double v = std::pow(x.value, y.value);
-  const double prop =
-      propagateMonotone([&](double t) { return std::pow(t, y.value); }, x.value, x.bound, 0.0);
+  const double prop = propagateMonotone(f, x.value, x.bound, 0.0);
   double spec = kFltMin;
   if (x.value > 0.0) {
     const double l = std::log2(x.value);
@@ -164,7 +218,7 @@ inline GlslFloat pow(GlslFloat x, GlslFloat y) {
     spec += scaleBound(std::expm1(std::log(2.0) * m_err) + ulps(3.0 + 2.0 * std::abs(m), 1.0),
                        v + prop);
   }
-  return GlslFloat::withBound(v, prop + spec);
+  return GlslFloat::withBound(v, prop + spec, propagateBias(f, x, 0.0) + spec);
 }
 
 // Trigonometric functions: GLSL 4.60 §4.7.1 does not bound them; pbrcheck takes the bounds the
@@ -178,7 +232,7 @@ inline GlslFloat acos(GlslFloat x) {
   const double lo = std::acos(std::min(1.0, x.value + x.bound));
   const double hi = std::acos(std::max(-1.0, x.value - x.bound));
   const double prop = std::max(v - lo, hi - v);
-  return GlslFloat::withBound(v, prop + ulps(kInverseTrigUlps, v + prop));
+  return GlslFloat::withBound(v, prop + ulps(kInverseTrigUlps, v + prop));  // bias: all of it
 }
 
 // atan(y, x) in (-pi, pi]; near the branch cut (x < 0, y = 0) the GPU may land on the other side,
@@ -194,11 +248,14 @@ inline GlslFloat atan(GlslFloat y, GlslFloat x) {
   return GlslFloat::withBound(v, prop + ulps(kInverseTrigUlps, std::abs(v) + prop));
 }
 
+// |sin''| <= 1: the curvature adds at most bound^2 / 2 to the carried bias.
 inline GlslFloat sin(GlslFloat x) {
-  return GlslFloat::withBound(std::sin(x.value), x.bound + kTrigAbsolute);
+  return GlslFloat::withBound(std::sin(x.value), x.bound + kTrigAbsolute,
+                              x.bias + x.bound * x.bound / 2.0 + kTrigAbsolute);
 }
 inline GlslFloat cos(GlslFloat x) {
-  return GlslFloat::withBound(std::cos(x.value), x.bound + kTrigAbsolute);
+  return GlslFloat::withBound(std::cos(x.value), x.bound + kTrigAbsolute,
+                              x.bias + x.bound * x.bound / 2.0 + kTrigAbsolute);
 }
 
 inline bool isfinite(GlslFloat a) { return std::isfinite(a.value); }

@@ -79,16 +79,19 @@ T dot(const Vec3<T>& a, const Vec3<T>& b) {
 // dot for GlslFloat: the GPU may sum the three products in any order, or fuse them into fmas;
 // |fl(x.y) - x.y| <= gamma_3 sum |x_i y_i| covers every such evaluation (Higham 2002, eq. 3.5).
 inline GlslFloat dot(const Vec3<GlslFloat>& a, const Vec3<GlslFloat>& b) {
-  double value = 0.0, magnitude = 0.0, propagated = 0.0;
+  double value = 0.0, magnitude = 0.0, propagated = 0.0, bias = 0.0;
   for (int i = 0; i < 3; ++i) {
     value += a[i].value * b[i].value;
     magnitude += std::abs(a[i].value * b[i].value);
     propagated += scaleBound(std::abs(a[i].value), b[i].bound) +
                   scaleBound(std::abs(b[i].value), a[i].bound) + scaleBound(a[i].bound, b[i].bound);
+    bias += scaleBound(std::abs(a[i].value), b[i].bias) +
+            scaleBound(std::abs(b[i].value), a[i].bias) + scaleBound(a[i].bound, b[i].bound);
   }
+  // Correctly rounded products and sums in any order: kRoundingBias each (glsl_float.h).
   const double gamma3 = 3.0 * kUnitRoundoff / (1.0 - 3.0 * kUnitRoundoff);
-  return GlslFloat::withBound(value,
-                              propagated + gamma3 * (magnitude + propagated) + 3.0 * kFltMin);
+  return GlslFloat::withBound(value, propagated + gamma3 * (magnitude + propagated) + 3.0 * kFltMin,
+                              bias + 3.0 * kRoundingBias * magnitude + 3.0 * kFltMin);
 }
 
 template <class T>

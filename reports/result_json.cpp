@@ -80,6 +80,7 @@ check::Row readRow(const JsonReader& r) {
                    "worst_relative",
                    "by_roughness",
                    "by_NoV",
+                   "bias",
                    "where",
                    "inputs",
                    "pass"});
@@ -114,12 +115,14 @@ json toJson(const check::MutantOutcome& m) {
           {"caught", m.caught},
           {"caught_by", m.caught_by},
           {"failures", m.failures},
-          {"max_error_over_tolerance", number(m.max_bound_ratio)}};
+          {"max_error_over_tolerance", number(m.max_bound_ratio)},
+          {"max_bias_ratio", number(m.max_bias_ratio)},
+          {"kind", m.mutant.kind}};
 }
 
 check::MutantOutcome readMutant(const JsonReader& r) {
   r.requireObject({"id", "file", "description", "compiled", "compile_log", "caught", "caught_by",
-                   "failures", "max_error_over_tolerance"});
+                   "failures", "max_error_over_tolerance", "max_bias_ratio", "kind"});
   check::MutantOutcome m;
   m.mutant.id = r["id"].string();
   m.mutant.file = r["file"].string();
@@ -131,6 +134,8 @@ check::MutantOutcome readMutant(const JsonReader& r) {
   for (size_t i = 0; i < by.arraySize(); ++i) m.caught_by.push_back(by.at(i).string());
   m.failures = r["failures"].integer(0, INT64_MAX);
   m.max_bound_ratio = readNumber(r["max_error_over_tolerance"]);
+  if (r.has("max_bias_ratio")) m.max_bias_ratio = readNumber(r["max_bias_ratio"]);
+  if (r.has("kind")) m.mutant.kind = r["kind"].string();
   if (m.caught != !m.caught_by.empty())
     r["caught"].fail("disagrees with caught_by (" + std::to_string(m.caught_by.size()) + " rows)");
   return m;

@@ -33,7 +33,7 @@ void rowTable(Page& page, const Runs& runs, const std::vector<const check::Stage
   HtmlTable t;
   t.head = {"row"};
   for (size_t k = 0; k < stages.size(); ++k)
-    for (const char* h : {"values", "max rel", "p99 rel", "max ULP", "err/tol", "verdict"})
+    for (const char* h : {"values", "max rel", "p99 rel", "max ULP", "err/tol", "bias", "verdict"})
       t.head.push_back(runs.label(h, k));
   if (runs.comparing()) t.head.push_back("err/tol B / A");
   t.head.push_back("worst at");
@@ -44,7 +44,7 @@ void rowTable(Page& page, const Runs& runs, const std::vector<const check::Stage
     for (const auto* s : stages) {
       const check::Row* r = s ? s->row(name, group) : nullptr;
       if (!r || r->group != group) {
-        cells.push_back({"absent", "", 6});
+        cells.push_back({"absent", "", 7});
         ratio.push_back(NAN);
         continue;
       }
@@ -54,6 +54,8 @@ void rowTable(Page& page, const Runs& runs, const std::vector<const check::Stage
       cells.push_back({format(st.p99_relative), ""});
       cells.push_back({std::to_string(st.max_ulp), ""});
       cells.push_back({format(st.max_bound_ratio), ""});
+      cells.push_back(
+          {st.bias.checked ? format(st.bias.ratio) : "-", st.bias.pass() ? "" : "fail"});
       cells.push_back({r->pass() ? "pass" : "FAIL", r->pass() ? "pass" : "fail"});
       ratio.push_back(st.max_bound_ratio);
       where = r->where;
@@ -117,7 +119,9 @@ void equivalenceSection(Page& page, const Runs& runs) {
       "Each row is one GLSL function (its reference twin in reference/ has the same name) "
       "evaluated on the GPU and in double on the same float inputs. Tolerance: |gpu - ref| <= 2 x "
       "the fp32 error bound of the reference's own operations (GLSL 4.60 4.7.1) + FLT_MIN; "
-      "err/tol below 1 passes.");
+      "err/tol below 1 passes. bias: the row's weighted mean signed relative error over its "
+      "threshold, the largest mean a conforming GPU may give (docs/TOLERANCES.md); below 1 "
+      "passes, '-' where the stage does not check it.");
   for (const auto& [id, title] : ids) {
     std::vector<const check::StageResult*> stages;
     for (const auto& set : runs.sets) stages.push_back(findStage(set, id).stage);

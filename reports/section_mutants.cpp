@@ -8,37 +8,40 @@
 namespace pbrcheck::reports {
 
 void mutantsSection(Page& page, const Runs& runs) {
-  const auto ids =
-      stageIds(runs, [](const check::StageResult& s) { return !s.mutants.empty(); });
+  const auto ids = stageIds(runs, [](const check::StageResult& s) { return !s.mutants.empty(); });
   if (ids.empty()) return;
   page.section("mutants", "Mutants: the checks catch seeded shader bugs");
   page.para(
       "Each mutant is a real shader bug seeded into the production GLSL (brdf/mutants.json, "
       "ibl/mutants.json, render/mutants.json); a mutant is caught when a row fails on it. err/tol "
-      "is its largest error over the tolerance: how far past the tolerance it is caught.");
+      "is its largest error over the tolerance, bias the largest bias ratio of a row (a systematic "
+      "mutant, a constant a few ULP off, is caught by the bias statistic where no value fails; "
+      "docs/TOLERANCES.md).");
   HtmlTable t;
-  t.head = {"stage", "mutant", "the bug"};
+  t.head = {"stage", "mutant", "kind", "the bug"};
   for (size_t k = 0; k < runs.sets.size(); ++k)
-    for (const char* h : {"verdict", "caught by", "err/tol"}) t.head.push_back(runs.label(h, k));
+    for (const char* h : {"verdict", "caught by", "err/tol", "bias"})
+      t.head.push_back(runs.label(h, k));
   for (const auto& [id, title] : ids) {
     std::vector<const check::StageResult*> stages;
     for (const auto& set : runs.sets) stages.push_back(findStage(set, id).stage);
     std::vector<std::string> order;
-    std::map<std::string, std::string> what;
+    std::map<std::string, const check::Mutant*> what;
     for (const auto* s : stages)
       if (s)
         for (const auto& m : s->mutants)
-          if (what.emplace(m.mutant.id, m.mutant.file + ": " + m.mutant.description).second)
-            order.push_back(m.mutant.id);
+          if (what.emplace(m.mutant.id, &m.mutant).second) order.push_back(m.mutant.id);
     for (const auto& mutant : order) {
-      std::vector<HtmlTable::Cell> cells = {{title, ""}, {mutant, ""}, {what[mutant], ""}};
+      const check::Mutant& w = *what[mutant];
+      std::vector<HtmlTable::Cell> cells = {
+          {title, ""}, {mutant, ""}, {w.kind, ""}, {w.file + ": " + w.description, ""}};
       for (const auto* s : stages) {
         const check::MutantOutcome* m = nullptr;
         if (s)
           for (const auto& e : s->mutants)
             if (e.mutant.id == mutant) m = &e;
         if (!m) {
-          cells.push_back({"not run", "", 3});
+          cells.push_back({"not run", "", 4});
           continue;
         }
         std::string by;
@@ -47,6 +50,7 @@ void mutantsSection(Page& page, const Runs& runs) {
                          m->pass() ? "pass" : "fail"});
         cells.push_back({m->compiled ? by : "does not compile", ""});
         cells.push_back({html::format(m->max_bound_ratio), ""});
+        cells.push_back({m->max_bias_ratio > 0.0 ? html::format(m->max_bias_ratio) : "-", ""});
       }
       t.add(cells);
     }

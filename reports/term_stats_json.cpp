@@ -111,6 +111,15 @@ void addTermStats(json& row, const check::TermStats& t) {
   row["worst_relative"] = toJson(t.worst_relative, t.components);
   row["by_roughness"] = toJson(t.by_roughness);
   row["by_NoV"] = toJson(t.by_NoV);
+  if (t.bias.checked) {
+    const auto& b = t.bias;
+    row["bias"] = {{"values", b.values},
+                   {"mean_relative_error", number(b.mean)},
+                   {"standard_error", number(b.standard_error)},
+                   {"bound", number(b.bound)},
+                   {"threshold", number(b.threshold)},
+                   {"ratio", number(b.ratio)}};
+  }
 }
 
 check::TermStats readTermStats(const JsonReader& r, const std::string& name) {
@@ -137,6 +146,18 @@ check::TermStats readTermStats(const JsonReader& r, const std::string& name) {
   t.worst_relative = readWorst(r["worst_relative"], t.components);
   t.by_roughness = readProfile(r["by_roughness"]);
   t.by_NoV = readProfile(r["by_NoV"]);
+  if (r.has("bias") && !r["bias"].json().is_null()) {
+    const JsonReader b = r["bias"];
+    b.requireObject(
+        {"values", "mean_relative_error", "standard_error", "bound", "threshold", "ratio"});
+    t.bias.checked = true;
+    t.bias.values = b["values"].integer(0, INT64_MAX);
+    t.bias.mean = readNumber(b["mean_relative_error"]);
+    t.bias.standard_error = readNumber(b["standard_error"]);
+    t.bias.bound = readNumber(b["bound"]);
+    t.bias.threshold = readNumber(b["threshold"]);
+    t.bias.ratio = readNumber(b["ratio"]);
+  }
   return t;
 }
 

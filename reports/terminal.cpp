@@ -35,25 +35,29 @@ void printRows(std::ostream& out, const check::StageResult& s) {
   if (s.rows.empty()) return;
   const int w = nameWidth(s);
   char line[512];
-  out << "err/tol: largest |gpu - ref| / tolerance (pass below 1); unbounded: values whose fp32 "
+  out << "err/tol: largest |gpu - ref| / tolerance (pass below 1); bias: |mean signed relative "
+         "error| / its threshold (pass below 1; docs/TOLERANCES.md); unbounded: values whose fp32 "
          "bound is infinite (only NaN/Inf are checked there)\n";
   std::string group = "\x01";
   for (const auto& r : s.rows) {
     if (r.group != group) {
       group = r.group;
       if (!group.empty()) out << " " << group << ":\n";
-      std::snprintf(line, sizeof line, "  %-*s %9s %9s %9s %9s %9s %9s %9s %7s  %-7s %s\n", w,
+      std::snprintf(line, sizeof line, "  %-*s %9s %9s %9s %9s %9s %9s %9s %7s %9s  %-7s %s\n", w,
                     "row", "values", "max rel", "p99 rel", "max ULP", "NaN/Inf", "unbounded",
-                    "err/tol", "fails", "verdict", "worst at");
+                    "err/tol", "fails", "bias", "verdict", "worst at");
       out << line;
     }
     const auto& t = r.stats;
     const std::string nan_inf = std::to_string(t.gpu_nan) + "/" + std::to_string(t.gpu_inf);
-    std::snprintf(line, sizeof line, "  %-*s %9lld %9s %9s %9lld %9s %9lld %9s %7lld  %-7s %s\n", w,
+    const std::string bias = t.bias.checked ? sci(t.bias.ratio) : "-";
+    std::snprintf(line, sizeof line,
+                  "  %-*s %9lld %9s %9s %9lld %9s %9lld %9s %7lld %9s  %-7s %s\n", w,
                   r.name().c_str(), static_cast<long long>(t.values), sci(t.max_relative).c_str(),
                   sci(t.p99_relative).c_str(), static_cast<long long>(t.max_ulp), nan_inf.c_str(),
                   static_cast<long long>(t.unbounded), sci(t.max_bound_ratio).c_str(),
-                  static_cast<long long>(t.failures), t.pass() ? "pass" : "FAIL", r.where.c_str());
+                  static_cast<long long>(t.failures), bias.c_str(), t.pass() ? "pass" : "FAIL",
+                  r.where.c_str());
     out << line;
   }
 }
@@ -71,6 +75,17 @@ void printWorst(std::ostream& out, const check::StageResult& s) {
                   r.name().c_str(), r.where.c_str(), w.gpu, w.ref, sci(w.bound).c_str(),
                   sci(w.ratio).c_str());
     out << line << "            " << r.inputs << "\n";
+  }
+  for (const auto& r : s.rows) {
+    const auto& b = r.stats.bias;
+    if (b.pass()) continue;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "  %-9s bias: mean relative error %+.3g over %lld values, threshold %.3g (bias "
+                  "bound %.3g + %g x standard error %.3g)\n",
+                  r.name().c_str(), b.mean, static_cast<long long>(b.values), b.threshold, b.bound,
+                  check::kBiasStandardErrors, b.standard_error);
+    out << line;
   }
 }
 
@@ -100,16 +115,17 @@ void printMutants(std::ostream& out, const check::StageResult& s) {
   char line[512];
   int width = 28;
   for (const auto& m : s.mutants) width = std::max(width, static_cast<int>(m.mutant.id.size()));
-  std::snprintf(line, sizeof line, "%-*s %-8s %9s %10s  %s\n", width, "mutant", "verdict", "fails",
-                "err/tol", "caught by");
+  std::snprintf(line, sizeof line, "%-*s %-8s %9s %10s %10s  %s\n", width, "mutant", "verdict",
+                "fails", "err/tol", "bias", "caught by");
   out << line;
   for (const auto& m : s.mutants) {
     std::string by;
     for (const auto& t : m.caught_by) by += (by.empty() ? "" : ", ") + t;
     if (!m.compiled) by = "does not compile";
-    std::snprintf(line, sizeof line, "%-*s %-8s %9lld %10s  %s\n", width, m.mutant.id.c_str(),
+    std::snprintf(line, sizeof line, "%-*s %-8s %9lld %10s %10s  %s\n", width, m.mutant.id.c_str(),
                   m.caught ? "caught" : (m.compiled ? "SURVIVED" : "INVALID"),
-                  static_cast<long long>(m.failures), sci(m.max_bound_ratio).c_str(), by.c_str());
+                  static_cast<long long>(m.failures), sci(m.max_bound_ratio).c_str(),
+                  m.max_bias_ratio > 0.0 ? sci(m.max_bias_ratio).c_str() : "-", by.c_str());
     out << line;
   }
   out << "Mutation score: " << s.mutantsCaught() << "/" << s.mutants.size() << " caught\n";

@@ -74,11 +74,10 @@ TEST_F(Cli, ValidateChecksAWholeFrame) {
 TEST_F(Cli, MutantsAreAllCaught) {
   const auto r = runPbrcheck("validate --mutants" + kFast);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  const std::string score =
-      "Mutation score: " +
+  const std::string n =
       std::to_string(check::loadMutants(check::shippedMutantsFile()).mutants.size());
-  EXPECT_NE(r.out.find(score + "/"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("25/25 mutants caught"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Mutation score: " + n + "/"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(n + "/" + n + " mutants caught"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("SURVIVED"), std::string::npos);
 }
 

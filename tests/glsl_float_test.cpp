@@ -3,7 +3,9 @@
 
 #include <cmath>
 
+#include "check/brdf_sample.h"
 #include "check/sweep.h"
+#include "check/term_stats.h"
 #include "reference/point_light.h"
 
 namespace pbrcheck::ref {
@@ -68,27 +70,12 @@ TEST(GlslFloat, BoundsContainACpuFp32Evaluation) {
   };
   for (int64_t i = 0; i < 20000; ++i) {
     const auto s = check::generateSample(spec, i);
-    auto asF = [](const glm::vec4& v) { return Vec3<float>{v.x, v.y, v.z}; };
-    auto asG = [](const glm::vec4& v) { return fromFloat<G>(glm::vec3(v)); };
-    MatProps<float> mf;
-    MatProps<G> mg;
-    mf.roughness = s.color_roughness.w;
-    mg.roughness = G(s.color_roughness.w);
-    mf.metalness = s.material.x;
-    mg.metalness = G(s.material.x);
-    mf.color = asF(s.color_roughness);
-    mg.color = asG(s.color_roughness);
-    PointLight<float> lf;
-    PointLight<G> lg;
-    lf.position = asF(s.light_position_range);
-    lg.position = asG(s.light_position_range);
-    lf.range = s.light_position_range.w;
-    lg.range = G(s.light_position_range.w);
-    lf.color = asF(s.light_color_intensity);
-    lg.color = asG(s.light_color_intensity);
-    lf.intensity = s.light_color_intensity.w;
-    lg.intensity = G(s.light_color_intensity.w);
-
+    const auto mf = check::materialOf<float>(s);
+    const auto mg = check::materialOf<G>(s);
+    const auto lf = check::lightOf<float>(s);
+    const auto lg = check::lightOf<G>(s);
+    const auto asF = check::vec3Of<float>;
+    const auto asG = check::vec3Of<G>;
     const auto svf = computeSceneVectors(asF(s.N), asF(s.V), asF(s.L), model);
     const auto svg = computeSceneVectors(asG(s.N), asG(s.V), asG(s.L), model);
     expectWithin(svf.NoH, svg.NoH, "NoH", i);
@@ -106,6 +93,55 @@ TEST(GlslFloat, BoundsContainACpuFp32Evaluation) {
     }
   }
   EXPECT_GT(checked, 100000);
+}
+
+// The bias bound holds on a conforming implementation: the CPU's correctly rounded fp32 evaluation
+// of D, G and the specular lobe passes the bias statistic (check/term_stats.h) over 20000
+// configurations, and the same values scaled by (1 + 1e-6), a constant 8 ULP off, fail it.
+TEST(GlslFloat, BiasBoundsHoldForACpuFp32EvaluationAndCatchAScaledOne) {
+  const BrdfModel model;
+  const auto spec = check::defaultSweep();
+  check::TermAccumulator D("D", {"D"}, true), spec_r("specular", {"r"}, true);
+  check::TermAccumulator D_scaled("D scaled", {"D"}, true);
+  const auto asF = check::vec3Of<float>;
+  const auto asG = check::vec3Of<G>;
+  for (int64_t i = 0; i < 20000; ++i) {
+    const auto s = check::generateSample(spec, i);
+    const auto mf = check::materialOf<float>(s);
+    const auto mg = check::materialOf<G>(s);
+    const auto svf = computeSceneVectors(asF(s.N), asF(s.V), asF(s.L), model);
+    auto svg = computeSceneVectors(asG(s.N), asG(s.V), asG(s.L), model);
+    // Each term on the float evaluation's own inputs, as validate does with the GPU's.
+    svg.NoH = G(double(svf.NoH));
+    svg.NoV = G(double(svf.NoV));
+    svg.NoL = G(double(svf.NoL));
+    svg.LoH = G(double(svf.LoH));
+    const float d = D_GGX(svf.NoH, mf.roughness, model);
+    const G dg = D_GGX(svg.NoH, mg.roughness, model);
+    D.add(i, 0, d, dg);
+    D_scaled.add(i, 0, static_cast<float>(double(d) * (1.0 + 1e-6)), dg);
+    if (svf.NoL > 0.0f)
+      spec_r.add(i, 0, specularBRDF(svf, mf, model).x, specularBRDF(svg, mg, model).x);
+  }
+  for (const auto* acc : {&D, &spec_r}) {
+    const auto st = acc->finish();
+    EXPECT_TRUE(st.bias.pass()) << st.term << ": mean " << st.bias.mean << ", threshold "
+                                << st.bias.threshold;
+  }
+  const auto scaled = D_scaled.finish();
+  EXPECT_EQ(scaled.failures, 0) << "each value of the scaled D is within its tolerance";
+  EXPECT_FALSE(scaled.bias.pass())
+      << "mean " << scaled.bias.mean << ", threshold " << scaled.bias.threshold;
+}
+
+// The bias is a part of the bound: never more.
+TEST(GlslFloat, BiasIsAtMostTheBound) {
+  const G a(0.1), b = G::withBound(0.7, 1e-7, 1e-8);
+  for (const G x :
+       {a + b, a * b, a / b, sqrt(b), inversesqrt(b), pow(b, G(5.0)), exp2(b), log2(b), max(a, b)})
+    EXPECT_LE(x.bias, x.bound);
+  EXPECT_EQ(G(0.04).bias, G(0.04).bound) << "a literal's rounding is the same on every input";
+  EXPECT_EQ(G(0.5).bias, 0.0);
 }
 
 }  // namespace

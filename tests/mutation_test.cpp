@@ -2,6 +2,7 @@
 // seeded bug of brdf/mutants.json fails, one test per mutant.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -21,6 +22,9 @@ const MutantSet& shippedMutants() {
 TEST(MutantSet, AtLeastTwelveMutantsEachApplyingExactlyOnce) {
   const auto& set = shippedMutants();
   EXPECT_GE(set.mutants.size(), 12u);
+  EXPECT_GE(std::count_if(set.mutants.begin(), set.mutants.end(),
+                          [](const auto& m) { return m.kind == "systematic"; }),
+            8);
   const BrdfUnderTest base = shippedBrdf();
   for (const auto& m : set.mutants) {
     const BrdfUnderTest mutated = applyMutant(base, m);  // throws unless the text occurs once
@@ -57,7 +61,12 @@ TEST_P(Mutant, IsCaught) {
   const MutantOutcome& out = outcome(GetParam());
   EXPECT_TRUE(out.compiled) << out.compile_log;
   EXPECT_TRUE(out.caught) << m.id << " (" << m.description << ") survived the default sweep";
-  EXPECT_GT(out.max_bound_ratio, 10.0) << m.id << " is caught only narrowly";
+  // A gross bug far past its tolerance; a systematic one (a constant a few ULP off) past the bias
+  // threshold with a margin.
+  if (m.kind == "systematic")
+    EXPECT_GT(out.margin(), 1.25) << m.id << " is caught only narrowly";
+  else
+    EXPECT_GT(out.max_bound_ratio, 10.0) << m.id << " is caught only narrowly";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Mutant,

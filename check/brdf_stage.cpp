@@ -12,6 +12,8 @@ std::filesystem::path shippedMutantsFile() { return gpu::shaderRoot() / "brdf/mu
 nlohmann::json toJson(const ref::BrdfModel& m) {
   return {{"geometry", std::string(ref::name(m.geometry))},
           {"diffuse", std::string(ref::name(m.diffuse))},
+          {"light", std::string(ref::name(m.falloff))},
+          {"light_distance_floor", m.light_distance_floor},
           {"min_roughness", m.min_roughness},
           {"min_NoV", m.min_NoV},
           {"min_specular_denominator", m.min_denominator},

@@ -119,7 +119,7 @@ std::vector<BrdfTerm> makeTerms() {
                "o[1].x = t.lightIn.b;",
                [](const BrdfTermInputs& in, const float*, G* r) {
                  r[0] = ref::length(in.light.position - in.P);
-                 r[1] = ref::pointLightAttenuation(in.gpu.distance, in.light.range);
+                 r[1] = ref::pointLightAttenuation(in.gpu.distance, in.light.range, *in.model);
                  store3(r + 2, in.light.color * (in.light.intensity * in.gpu.attenuation));
                }});
   // computeDirect on the GPU's own scene vectors and incident light: well-conditioned even where

@@ -31,8 +31,8 @@ struct ValidateOptions {
   bool mutants = false;
   std::string mutants_file;
   bool print_sweep = false;
-  std::string geometry, diffuse;
-  std::optional<double> min_roughness, min_NoV;
+  std::string geometry, diffuse, light;
+  std::optional<double> min_roughness, min_NoV, light_floor;
   bool no_ibl = false;
   bool no_frame = false;
   std::vector<std::string> ibl_environments;

@@ -18,23 +18,26 @@
 namespace pbrcheck::cli {
 namespace {
 
+// `value` of `option` through `parse` into `field`, unless it is empty; InputError naming the
+// option and the choices otherwise.
+template <class E>
+void parseInto(E& field, const char* option, const std::string& value,
+               std::optional<E> (*parse)(std::string_view), const char* what) {
+  if (value.empty()) return;
+  const auto e = parse(value);
+  if (!e) throw InputError(std::string(option) + " " + value + ": unknown " + what);
+  field = *e;
+}
+
 ref::BrdfModel modelFrom(const ValidateOptions& o) {
   ref::BrdfModel m;
-  if (!o.geometry.empty()) {
-    auto g = ref::parseGeometryModel(o.geometry);
-    if (!g)
-      throw InputError("--geometry " + o.geometry +
-                       ": unknown model (smith-schlick-direct, smith-schlick-ibl, "
-                       "smith-ggx-height-correlated)");
-    m.geometry = *g;
-  }
-  if (!o.diffuse.empty()) {
-    auto d = ref::parseDiffuseModel(o.diffuse);
-    if (!d)
-      throw InputError("--diffuse " + o.diffuse +
-                       ": unknown model (lambert, lambert-fresnel-weighted)");
-    m.diffuse = *d;
-  }
+  parseInto(m.geometry, "--geometry", o.geometry, ref::parseGeometryModel,
+            "model (smith-schlick-direct, smith-schlick-ibl, smith-ggx-height-correlated)");
+  parseInto(m.diffuse, "--diffuse", o.diffuse, ref::parseDiffuseModel,
+            "model (lambert, lambert-fresnel-weighted)");
+  parseInto(m.falloff, "--light", o.light, ref::parseLightFalloff,
+            "falloff (windowed, inverse-square, khr-range)");
+  if (o.light_floor) m.light_distance_floor = *o.light_floor;
   if (o.min_roughness) m.min_roughness = *o.min_roughness;
   if (o.min_NoV) m.min_NoV = *o.min_NoV;
   return m;
@@ -99,8 +102,9 @@ void printInputs(std::ostream& out, const check::ValidateOptions& v) {
   const auto& m = v.brdf.model;
   out << "BRDF under test: " << v.brdf.brdf.display_name << "\n"
       << "Reference model: geometry " << ref::name(m.geometry) << ", diffuse "
-      << ref::name(m.diffuse) << ", min roughness " << m.min_roughness << ", min NoV " << m.min_NoV
-      << "\n"
+      << ref::name(m.diffuse) << ", light " << ref::name(m.falloff) << " (d^2 floor "
+      << m.light_distance_floor << "), min roughness " << m.min_roughness << ", min NoV "
+      << m.min_NoV << "\n"
       << "Sweep: " << v.brdf.sweep.count << " configurations, seed " << v.brdf.sweep.seed << " ("
       << v.brdf.sweep_source << ")\n"
       << "Tolerance: |gpu - ref| <= " << check::kBoundSafetyFactor
@@ -139,6 +143,13 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
                   "smith-schlick-ibl, smith-ggx-height-correlated");
   sub->add_option("--diffuse", o.diffuse,
                   "Diffuse term of the reference: lambert (default), lambert-fresnel-weighted");
+  sub->add_option("--light", o.light,
+                  "Point light falloff of the reference: windowed (default; Karis 2013), "
+                  "inverse-square, khr-range (KHR_lights_punctual)");
+  sub->add_option("--light-floor", o.light_floor,
+                  "Floor of d^2 in the falloff, max(d^2, floor) (default 1e-4; 0 for a plain "
+                  "1 / d^2)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--min-roughness", o.min_roughness,
                   "Roughness clamp of D_GGX in the reference (default 0.045)")
       ->check(CLI::Range(0.0, 1.0));

@@ -24,6 +24,25 @@ std::string_view name(DiffuseModel d) {
   return "?";
 }
 
+std::string_view name(LightFalloff f) {
+  switch (f) {
+    case LightFalloff::kWindowedInverseSquare:
+      return "windowed";
+    case LightFalloff::kInverseSquare:
+      return "inverse-square";
+    case LightFalloff::kKhrRange:
+      return "khr-range";
+  }
+  return "?";
+}
+
+std::optional<LightFalloff> parseLightFalloff(std::string_view s) {
+  for (auto f : {LightFalloff::kWindowedInverseSquare, LightFalloff::kInverseSquare,
+                 LightFalloff::kKhrRange})
+    if (name(f) == s) return f;
+  return std::nullopt;
+}
+
 std::optional<GeometryModel> parseGeometryModel(std::string_view s) {
   for (auto g : {GeometryModel::kSmithSchlickDirect, GeometryModel::kSmithSchlickIbl,
                  GeometryModel::kSmithGgxHeightCorrelated})

@@ -25,9 +25,25 @@ enum class DiffuseModel {
   kLambertFresnelWeighted  // (1 - F) diffuse_color / pi (LearnOpenGL's kD = 1 - kS)
 };
 
+// A point light's falloff with distance d (reference/point_light.h).
+enum class LightFalloff {
+  // saturate(1 - (d / range)^4)^2 / max(d^2, floor): Karis 2013 eq. 9; Filament's
+  // getSquareFalloffAttenuation x getDistanceAttenuation.
+  kWindowedInverseSquare,
+  // 1 / max(d^2, floor): the physical falloff (LearnOpenGL's 1 / (d * d) with floor 0).
+  kInverseSquare,
+  // clamp(1 - (d / range)^4, 0, 1) / max(d^2, floor): the range window that KHR_lights_punctual
+  // recommends (glTF Sample Viewer's getRangeAttenuation), not squared.
+  kKhrRange,
+};
+
 struct BrdfModel {
   GeometryModel geometry = GeometryModel::kSmithSchlickDirect;
   DiffuseModel diffuse = DiffuseModel::kLambert;
+  LightFalloff falloff = LightFalloff::kWindowedInverseSquare;
+  // The floor of d^2 in the falloff, which keeps a light at d -> 0 finite (Filament's 1e-4); 0
+  // for a shader that divides by d^2 as it is.
+  double light_distance_floor = 1e-4;
   // D_GGX and G_Smith clamp perceptual roughness from below: a point light in a perfect mirror
   // is a delta that has no pointwise value (0/0 at NoH = 1). Filament's
   // MIN_PERCEPTUAL_ROUGHNESS for fp32.
@@ -42,6 +58,8 @@ struct BrdfModel {
 
 std::string_view name(GeometryModel g);
 std::string_view name(DiffuseModel d);
+std::string_view name(LightFalloff f);
+std::optional<LightFalloff> parseLightFalloff(std::string_view s);
 std::optional<GeometryModel> parseGeometryModel(std::string_view s);
 std::optional<DiffuseModel> parseDiffuseModel(std::string_view s);
 

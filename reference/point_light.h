@@ -18,16 +18,20 @@ struct PointLight {
   T range{10.0};     // reach: the attenuation is exactly 0 at and beyond this distance
 };
 
-// Inverse-square falloff with a smooth window that reaches 0 at `range`:
-//   A(d) = saturate(1 - (d / range)^4)^2 / max(d^2, 1e-4)
-// (Karis 2013 eq. 9; Filament's getSquareFalloffAttenuation / getDistanceAttenuation, whose
-// 1e-4 keeps the light finite at d -> 0.)
+// The falloff A(d) of BrdfModel::falloff, with f = model.light_distance_floor:
+//   windowed:        saturate(1 - (d / range)^4)^2 / max(d^2, f)   (Karis 2013 eq. 9; Filament's
+//                    getSquareFalloffAttenuation / getDistanceAttenuation, f = 1e-4)
+//   inverse-square:  1 / max(d^2, f)
+//   khr-range:       saturate(1 - (d / range)^4) / max(d^2, f)      (KHR_lights_punctual)
 template <class T>
-T pointLightAttenuation(T distance, T range) {
+T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
+  const T d2 = max(distance * distance, T(model.light_distance_floor));
+  if (model.falloff == LightFalloff::kInverseSquare) return T(1.0) / d2;
   const T x = distance / range;
   const T x2 = x * x;
   const T window = clamp(T(1.0) - x2 * x2, T(0.0), T(1.0));
-  return window * window / max(distance * distance, T(1e-4));
+  if (model.falloff == LightFalloff::kKhrRange) return window / d2;
+  return window * window / d2;
 }
 
 // Radiance reflected towards V by the surface at P with normal N, lit by one point light.
@@ -40,7 +44,7 @@ Vec3<T> shadePointLight(const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& V,
   const Vec3<T> L = toLight / distance;
   const SceneVectors<T> sv = computeSceneVectors(N, V, L, model);
   const Vec3<T> lightIn =
-      light.color * (light.intensity * pointLightAttenuation(distance, light.range));
+      light.color * (light.intensity * pointLightAttenuation(distance, light.range, model));
   return computeDirect(sv, mat, lightIn, model);
 }
 

@@ -125,6 +125,22 @@ TEST_F(Cli, PrintedSweepIsAValidSweepFile) {
   EXPECT_NO_THROW(check::parseSweep(r.out, "printed"));
 }
 
+// --light names the falloff the shader claims; the result records it in the stage's parameters.
+TEST_F(Cli, LightFalloffIsAModelOptionRecordedWithTheResult) {
+  const auto r = runPbrcheck("validate" + kFast + " --light khr-range --light-floor 0 --json " +
+                             path("result.json"));
+  EXPECT_EQ(r.exit_code, 1) << "the shipped shader's falloff is the windowed one";
+  EXPECT_NE(r.out.find("light khr-range (d^2 floor 0)"), std::string::npos) << r.out;
+  const auto doc = test::readResult(path("result.json"));
+  const check::StageResult* brdf = doc.stage("brdf");
+  ASSERT_NE(brdf, nullptr);
+  EXPECT_FALSE(brdf->row("pointLightAttenuation")->pass());
+  EXPECT_EQ(brdf->parameters["model"]["light"], "khr-range") << brdf->parameters.dump();
+  const auto bad = runPbrcheck("validate --light quadratic");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--light quadratic: unknown falloff"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(runPbrcheck("validate --no-such-option").exit_code, 2);
   EXPECT_EQ(runPbrcheck("").exit_code, 2);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace pbrcheck::check {
@@ -24,6 +25,20 @@ std::string DataTable::text(size_t row, int c) const {
   return std::holds_alternative<std::string>(cell) ? std::get<std::string>(cell) : "";
 }
 
+namespace {
+
+// Where a row is closest to failing: its worst value, or its bias where that is nearer its limit.
+std::string whereOf(const Row& r) {
+  const BiasStats& b = r.stats.bias;
+  if (!b.checked || b.ratio <= r.stats.max_bound_ratio) return r.where;
+  char mean[32];
+  std::snprintf(mean, sizeof mean, "%+.3g", b.mean);
+  return "bias: mean relative error " + std::string(mean) + " over " + std::to_string(b.values) +
+         " values";
+}
+
+}  // namespace
+
 bool StageResult::pass() const {
   for (const auto& c : checks())
     if (!c.pass) return false;
@@ -35,7 +50,7 @@ std::vector<CheckSummary> StageResult::checks() const {
   std::vector<CheckSummary> out;
   for (const auto& r : rows)
     out.push_back({Kind::kRow, r.group, r.name(), r.pass(), r.stats.closeness(),
-                   r.stats.closeness(), std::nullopt, r.where});
+                   r.stats.closeness(), std::nullopt, whereOf(r)});
   for (const auto& m : measurements) {
     if (!m.threshold) continue;
     const double closeness = *m.threshold > 0.0 ? m.value / *m.threshold

@@ -29,6 +29,26 @@ MutantOutcome mutant(const std::string& id, bool caught, double ratio) {
   return m;
 }
 
+// A row whose bias fails fails the stage although no value does, and is the closest to failing,
+// placed by its bias.
+TEST(StageResult, ARowFailsByItsBiasAlone) {
+  StageResult s;
+  s.rows = {row("D_GGX", 0.7, 0), row("G_Smith", 0.9, 0)};
+  BiasStats& b = s.rows[0].stats.bias;
+  b.checked = true;
+  b.values = 1000;
+  b.mean = 8e-7;
+  b.threshold = 5e-7;
+  b.ratio = 1.6;
+  EXPECT_FALSE(s.rows[0].pass());
+  EXPECT_FALSE(s.pass());
+  const auto c = s.closest();
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->name, "D_GGX");
+  EXPECT_DOUBLE_EQ(c->closeness, 1.6);
+  EXPECT_EQ(c->where.rfind("bias: mean relative error +8e-07 over 1000 values", 0), 0u) << c->where;
+}
+
 TEST(StageResult, PassesWhenEveryCheckPasses) {
   StageResult s;
   s.rows = {row("D_GGX", 0.3, 0), row("G_Smith", 0.6, 0)};

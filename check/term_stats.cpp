@@ -78,6 +78,7 @@ void TermAccumulator::setProfileContext(double roughness, double NoV) {
 }
 
 void TermAccumulator::addToBias(double gpu, ref::GlslFloat r) {
+  if (!s_.bias.checked) return;  // the IBL and frame rows: no work for a statistic not kept
   // Every operation allows kRoundingBias: no value's bias bound is below it.
   const double beta = std::max(r.bias / std::abs(r.value), ref::kRoundingBias);
   if (!(std::abs(r.value) >= kRelativeErrorFloor && beta <= kBiasConditionLimit)) return;

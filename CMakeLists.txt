@@ -109,7 +109,8 @@ pbrcheck_library(pbrcheck_check check/stage.cpp check/result.cpp check/mutant.cp
                  check/term_stats.cpp check/brdf_terms.cpp check/brdf_check.cpp
                  check/brdf_stage.cpp check/ibl_check.cpp check/ibl_lookups.cpp check/ibl_accuracy.cpp
                  check/dfg_oracles.cpp check/ibl_stage.cpp check/chi2.cpp check/frame_check.cpp
-                 check/frame_stage.cpp check/bake_stage.cpp check/validate.cpp)
+                 check/frame_stage.cpp check/bake_stage.cpp check/validate.cpp
+                 check/brdf_mapping.cpp check/brdf_glue.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
 target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_ibl
                       pbrcheck_render TBB::tbb)

@@ -27,7 +27,7 @@ constexpr int kMaxComponents = 16;
 std::string resolvedText(const BrdfUnderTest& brdf) {
   gpu::IncludeOptions options;
   options.include_dirs = {gpu::shaderRoot()};
-  return gpu::loadShaderSourceText(brdf.display_name, brdf.text, brdf.directory, options).text;
+  return gpu::loadShaderSourceText(brdf, options).text;
 }
 
 std::vector<TermAccumulator> accumulatorsOf(const BrdfTermLayout& layout) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "check/brdf_mapping.h"
 #include "check/brdf_stage.h"
 #include "check/frame_stage.h"
 #include "check/ibl_stage.h"
@@ -18,6 +19,9 @@ namespace pbrcheck::check {
 
 struct ValidateOptions {
   BrdfStageOptions brdf;
+  // --brdf-map: the mapping that generated brdf.brdf's glue, recorded in the BRDF stage's
+  // parameters as "brdf_map".
+  std::optional<BrdfMapping> brdf_map;
   std::optional<IblStageOptions> ibl;      // absent: --no-ibl
   std::optional<FrameStageOptions> frame;  // absent: --no-frame, or a BRDF of one's own
 };

@@ -28,6 +28,7 @@ struct ValidateOptions {
   std::string json_file;
   std::string out_dir;  // --out DIR: validate.json and images, for pbrcheck report
   std::string brdf_file;
+  std::string brdf_map_file;  // --brdf-map: a mapping of a user's unchanged file
   bool mutants = false;
   std::string mutants_file;
   bool print_sweep = false;

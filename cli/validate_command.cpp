@@ -29,8 +29,8 @@ void parseInto(E& field, const char* option, const std::string& value,
   field = *e;
 }
 
-ref::BrdfModel modelFrom(const ValidateOptions& o) {
-  ref::BrdfModel m;
+// The reference model: `m` (the default, or a mapping's "model") with the CLI's options over it.
+ref::BrdfModel modelFrom(const ValidateOptions& o, ref::BrdfModel m) {
   parseInto(m.geometry, "--geometry", o.geometry, ref::parseGeometryModel,
             "model (smith-schlick-direct, smith-schlick-ibl, smith-ggx-height-correlated)");
   parseInto(m.diffuse, "--diffuse", o.diffuse, ref::parseDiffuseModel,
@@ -43,11 +43,20 @@ ref::BrdfModel modelFrom(const ValidateOptions& o) {
   return m;
 }
 
+// A shader of the user's own (--brdf, --brdf-map): the frame and the IBL mutants, which use the
+// shipped shaders, are left out.
+bool ownBrdf(const ValidateOptions& o) { return !o.brdf_file.empty() || !o.brdf_map_file.empty(); }
+
+// The mutants of the BRDF stage; for --brdf-map their find/replace applies to the user's file
+// (the text of the BRDF under test; the glue is around it).
 std::optional<check::MutantSet> brdfMutants(const ValidateOptions& o,
                                             const check::BrdfUnderTest& brdf) {
   if (!o.mutants && o.mutants_file.empty()) return std::nullopt;
-  if (!o.brdf_file.empty() && o.mutants_file.empty())
-    throw InputError("--mutants seeds its bugs into brdf/brdf.glsl; for --brdf " + o.brdf_file +
+  if (ownBrdf(o) && o.mutants_file.empty())
+    throw InputError("--mutants seeds its bugs into brdf/brdf.glsl; for " +
+                     (o.brdf_file.empty()
+                          ? "--brdf-map " + o.brdf_map_file + " (" + brdf.display_name + ")"
+                          : "--brdf " + o.brdf_file) +
                      " give mutants of your own with --mutants-file FILE");
   auto set = check::loadMutants(o.mutants_file.empty() ? check::shippedMutantsFile()
                                                        : std::filesystem::path(o.mutants_file));
@@ -71,7 +80,7 @@ std::optional<check::IblStageOptions> iblOptions(const ValidateOptions& o) {
     ibl.accuracy_environments = o.ibl_environments;
     ibl.split_sum_environments = o.ibl_environments;
   }
-  ibl.mutants = o.mutants && o.brdf_file.empty();
+  ibl.mutants = o.mutants && !ownBrdf(o);
   return ibl;
 }
 
@@ -82,13 +91,19 @@ check::ValidateOptions stageOptions(const ValidateOptions& o) {
   if (o.sweep_file.empty() == false) v.brdf.sweep_source = o.sweep_file;
   if (o.count) v.brdf.sweep.count = *o.count;
   if (o.long_run && !o.count) v.brdf.sweep.count = 10'000'000;
-  v.brdf.model = modelFrom(o);
-  v.brdf.brdf = o.brdf_file.empty() ? check::shippedBrdf() : check::userBrdf(o.brdf_file);
+  if (!o.brdf_map_file.empty()) v.brdf_map = check::loadBrdfMapping(o.brdf_map_file);
+  // Explicit CLI model options override the mapping's "model".
+  v.brdf.model =
+      modelFrom(o, v.brdf_map ? check::withMappedModel({}, v.brdf_map->model) : ref::BrdfModel{});
+  if (v.brdf_map)
+    v.brdf.brdf = check::mappedBrdf(*v.brdf_map, v.brdf.model);
+  else if (!o.brdf_file.empty())
+    v.brdf.brdf = check::userBrdf(o.brdf_file);
   v.brdf.mutants = brdfMutants(o, v.brdf.brdf);
   v.ibl = iblOptions(o);
   // The frame is drawn with the shipped shaders: it is left out when validating a shader of one's
-  // own (--brdf).
-  if (!o.no_frame && o.brdf_file.empty()) {
+  // own (--brdf, --brdf-map).
+  if (!o.no_frame && !ownBrdf(o)) {
     v.frame.emplace();
     v.frame->mutants = o.mutants;
     v.frame->model = v.brdf.model;
@@ -100,7 +115,9 @@ check::ValidateOptions stageOptions(const ValidateOptions& o) {
 
 void printInputs(std::ostream& out, const check::ValidateOptions& v) {
   const auto& m = v.brdf.model;
-  out << "BRDF under test: " << v.brdf.brdf.display_name << "\n"
+  out << "BRDF under test: " << v.brdf.brdf.display_name;
+  if (v.brdf_map) out << ", mapped by " << v.brdf_map->file.string() << " (generated glue)";
+  out << "\n"
       << "Reference model: geometry " << ref::name(m.geometry) << ", diffuse "
       << ref::name(m.diffuse) << ", light " << ref::name(m.falloff) << " (d^2 floor "
       << m.light_distance_floor << "), min roughness " << m.min_roughness << ", min NoV "
@@ -129,14 +146,20 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
                   "Write the result as a folder for pbrcheck report: validate.json (as --json) "
                   "and the images of the checks (the split-sum table, the prefiltered levels, "
                   "the checked frame and its reference and error)");
-  sub->add_option("--brdf", o.brdf_file,
-                  "Validate this GLSL file instead of brdf/brdf.glsl "
-                  "(docs/BRING_YOUR_OWN_SHADER.md)");
+  CLI::Option* brdf = sub->add_option("--brdf", o.brdf_file,
+                                      "Validate this GLSL file instead of brdf/brdf.glsl "
+                                      "(docs/BRING_YOUR_OWN_SHADER.md)");
+  sub->add_option("--brdf-map", o.brdf_map_file,
+                  "Validate a GLSL file as it is written: a JSON mapping names which of its "
+                  "functions computes which term, and pbrcheck generates the entry points "
+                  "(docs/BRING_YOUR_OWN_SHADER.md)")
+      ->excludes(brdf);
   sub->add_flag("--mutants", o.mutants,
                 "Also run every seeded shader bug of brdf/mutants.json and print the mutation "
                 "score");
   sub->add_option("--mutants-file", o.mutants_file,
-                  "Mutants of your own (same format as brdf/mutants.json) for --brdf");
+                  "Mutants of your own (same format as brdf/mutants.json) for --brdf or "
+                  "--brdf-map (applied to the mapped shader's own text)");
   sub->add_flag("--print-sweep", o.print_sweep, "Print the built-in sweep as JSON and exit");
   sub->add_option("--geometry", o.geometry,
                   "Geometry term of the reference: smith-schlick-direct (default), "

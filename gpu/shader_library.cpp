@@ -17,7 +17,7 @@ ShaderSource loadProjectShader(const std::string& relative_path, IncludeOptions 
   if (auto it = options.overrides.find(relative_path); it != options.overrides.end()) {
     const SourceOverride o = it->second;
     options.include_dirs.insert(options.include_dirs.begin(), root);
-    return loadShaderSourceText(o.display_name, o.text, o.directory, options);
+    return loadShaderSourceText(o, options);
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(root / relative_path, ec))

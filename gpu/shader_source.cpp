@@ -13,12 +13,28 @@ namespace {
 
 constexpr int kMaxIncludeDepth = 32;
 
+// `#line L N` for line L of source string N. Mesa (22.3) reports some errors (a call of an
+// unknown function, a bad initializer) with source string 0 but the right line, so the line
+// carries the string as well: N * kLineBase + L, which mapCompilerLog decodes (the top file, 0,
+// keeps its own numbers). 2147 strings of up to 10^6 lines fit an int.
+constexpr int kLineBase = 1'000'000;
+
+std::string lineDirective(int line, int id) {
+  return "#line " + std::to_string(id * kLineBase + line) + " " + std::to_string(id) + "\n";
+}
+
 struct Unit {
   std::string name;  // display name
   std::string text;
   fs::path directory;
   std::string identity;  // for cycle detection: canonical path or override key
+  std::vector<SourcePart> before, after;
+  int first_line = 1;
 };
+
+Unit overrideUnit(const SourceOverride& o, std::string identity) {
+  return Unit{o.display_name, o.text, o.directory, std::move(identity), o.before, o.after};
+}
 
 std::vector<std::string> splitLines(const std::string& text) {
   std::vector<std::string> lines;
@@ -51,7 +67,7 @@ class Assembler {
   explicit Assembler(const IncludeOptions& options) : options_(options) {}
 
   ShaderSource run(const Unit& top) {
-    add(top, 0, /*is_top=*/true);
+    addWithParts(top, 0, /*is_top=*/true);
     ShaderSource s;
     s.text = out_.str();
     s.files = files_;
@@ -59,6 +75,30 @@ class Assembler {
   }
 
  private:
+  // `unit` between its generated parts, each part a source string of its own.
+  void addWithParts(const Unit& unit, int depth, bool is_top) {
+    for (const auto& p : unit.before) add(partUnit(p, unit), depth + 1, false);
+    add(unit, depth, is_top);
+    for (const auto& p : unit.after) add(partUnit(p, unit), depth + 1, false);
+  }
+
+  static Unit partUnit(const SourcePart& p, const Unit& owner) {
+    Unit u{p.display_name, p.text, owner.directory, "part:" + p.display_name};
+    u.first_line = p.first_line;
+    return u;
+  }
+
+  // The source-string number of `unit`: a new one, except that the parts of one display name
+  // share theirs.
+  int sourceId(const Unit& unit) {
+    if (unit.identity.rfind("part:", 0) == 0) {
+      const auto [it, added] = part_ids_.emplace(unit.identity, static_cast<int>(files_.size()));
+      if (!added) return it->second;
+    }
+    files_.push_back(unit.name);
+    return static_cast<int>(files_.size()) - 1;
+  }
+
   void add(const Unit& unit, int depth, bool is_top) {
     for (const auto& open : stack_)
       if (open == unit.identity)
@@ -68,9 +108,9 @@ class Assembler {
       throw InputError(unit.name + ": includes nested deeper than " +
                        std::to_string(kMaxIncludeDepth) + " levels");
     stack_.push_back(unit.identity);
-    const int id = static_cast<int>(files_.size());
-    files_.push_back(unit.name);
-    if (!is_top) out_ << "#line 1 " << id << "\n";
+    const int id = sourceId(unit);
+    // The top file needs no directive unless generated parts precede it.
+    if (!is_top || out_.tellp() > 0) out_ << lineDirective(unit.first_line, id);
 
     static const std::regex include_re(R"(^\s*#\s*include\s*(["<])([^">]+)[">]\s*(//.*)?$)");
     static const std::regex version_re(R"(^\s*#\s*version\b)");
@@ -89,13 +129,13 @@ class Assembler {
                            (is_top ? "" : ", not of an included file"));
         out_ << line << "\n";
         for (const auto& d : options_.defines) out_ << "#define " << d << "\n";
-        if (!options_.defines.empty()) out_ << "#line " << (line_no + 1) << " " << id << "\n";
+        if (!options_.defines.empty()) out_ << lineDirective(line_no + unit.first_line, id);
         seen_code = true;
         continue;
       }
       if (directive_ok && std::regex_match(line, m, include_re)) {
-        add(resolve(m[2].str(), m[1].str() == "<", unit, line_no), depth + 1, false);
-        out_ << "#line " << (line_no + 1) << " " << id << "\n";
+        addWithParts(resolve(m[2].str(), m[1].str() == "<", unit, line_no), depth + 1, false);
+        out_ << lineDirective(line_no + unit.first_line, id);
         seen_code = true;
         continue;
       }
@@ -108,8 +148,7 @@ class Assembler {
 
   Unit resolve(const std::string& name, bool system, const Unit& from, int line_no) {
     if (auto it = options_.overrides.find(name); it != options_.overrides.end())
-      return Unit{it->second.display_name, it->second.text, it->second.directory,
-                  "override:" + name};
+      return overrideUnit(it->second, "override:" + name);
     std::vector<fs::path> candidates;
     if (!system && !from.directory.empty()) candidates.push_back(from.directory / name);
     for (const auto& dir : options_.include_dirs) candidates.push_back(dir / name);
@@ -132,6 +171,7 @@ class Assembler {
   std::ostringstream out_;
   std::vector<std::string> files_;
   std::vector<std::string> stack_;
+  std::map<std::string, int> part_ids_;
 };
 
 }  // namespace
@@ -148,6 +188,10 @@ ShaderSource loadShaderSourceText(const std::string& display_name, const std::st
   return Assembler(options).run(Unit{display_name, text, directory, "text:" + display_name});
 }
 
+ShaderSource loadShaderSourceText(const SourceOverride& source, const IncludeOptions& options) {
+  return Assembler(options).run(overrideUnit(source, "text:" + source.display_name));
+}
+
 std::string mapCompilerLog(const std::string& log, const std::vector<std::string>& files) {
   // Mesa "0:12(5): ", NVIDIA "0(12) : ", AMD/others "ERROR: 0:12: ".
   static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\):\s*)");
@@ -159,15 +203,24 @@ std::string mapCompilerLog(const std::string& log, const std::vector<std::string
     const bool parsed = std::from_chars(n.data(), n.data() + n.size(), i).ec == std::errc();
     return parsed && i < files.size() ? files[i] : "source " + n;
   };
+  // "file:line"; a line of kLineBase or more names its source string itself (lineDirective).
+  auto place = [&](const std::string& n, const std::string& l) {
+    size_t line = 0;
+    if (std::from_chars(l.data(), l.data() + l.size(), line).ec != std::errc() ||
+        line < static_cast<size_t>(kLineBase))
+      return fileName(n) + ":" + l;
+    const size_t base = static_cast<size_t>(kLineBase);
+    return fileName(std::to_string(line / base)) + ":" + std::to_string(line % base);
+  };
   std::ostringstream out;
   for (const auto& line : splitLines(log)) {
     std::smatch m;
     if (std::regex_search(line, m, mesa))
-      out << fileName(m[1]) << ":" << m[2] << ":" << m[3] << ": " << m.suffix() << "\n";
+      out << place(m[1], m[2]) << ":" << m[3] << ": " << m.suffix() << "\n";
     else if (std::regex_search(line, m, nvidia))
-      out << fileName(m[1]) << ":" << m[2] << ": " << m.suffix() << "\n";
+      out << place(m[1], m[2]) << ": " << m.suffix() << "\n";
     else if (std::regex_search(line, m, amd))
-      out << fileName(m[2]) << ":" << m[3] << ": " << m[1].str() << ": " << m.suffix() << "\n";
+      out << place(m[2], m[3]) << ": " << m[1].str() << ": " << m.suffix() << "\n";
     else if (!line.empty())
       out << line << "\n";
   }

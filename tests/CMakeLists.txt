@@ -21,6 +21,9 @@ pbrcheck_test(term_stats_test term_stats_test.cpp)
 pbrcheck_test(stage_test stage_test.cpp)
 pbrcheck_test(result_json_test result_json_test.cpp)
 pbrcheck_test(brdf_terms_test brdf_terms_test.cpp)
+pbrcheck_test(brdf_mapping_test brdf_mapping_test.cpp)
+pbrcheck_test(brdf_mapping_cli_test brdf_mapping_cli_test.cpp)
+add_dependencies(brdf_mapping_cli_test pbrcheck)
 pbrcheck_test(brdf_equivalence_test brdf_equivalence_test.cpp)
 pbrcheck_test(mutation_test mutation_test.cpp)
 pbrcheck_test(bias_test bias_test.cpp)
@@ -90,7 +93,7 @@ add_dependencies(watchdog_test pbrcheck)
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test reciprocity_test white_furnace_test
     glsl_float_test shader_source_test sweep_test term_stats_test chi2_test scene_test mesh_test
     textures_test bench_compare_test dfg_test cubemap_test irradiance_test environment_test
-    image_io_test progress_test stage_test result_json_test brdf_terms_test)
+    image_io_test progress_test stage_test result_json_test brdf_terms_test brdf_mapping_test)
 set_tests_properties(${PBRCHECK_UNIT_TESTS} PROPERTIES LABELS unit)
 if(PBRCHECK_SANITIZE)
   # Leaks inside third-party libraries only are suppressed (cmake/lsan.supp).

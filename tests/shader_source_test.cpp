@@ -33,9 +33,10 @@ TEST_F(ShaderSourceTest, NestedIncludesGetSourceStringNumbersAndLineDirectives) 
   EXPECT_EQ(fs::path(s.files[1]).filename(), "a.glsl");
   EXPECT_EQ(fs::path(s.files[2]).filename(), "b.glsl");  // found beside a.glsl, in lib/
   EXPECT_EQ(s.text.rfind("#version 450 core\n", 0), 0u) << "#version stays first";
-  EXPECT_NE(s.text.find("#line 1 1\n// a\n"), std::string::npos);
-  EXPECT_NE(s.text.find("#line 1 2\nfloat b()"), std::string::npos);
-  EXPECT_NE(s.text.find("#line 3 1\nfloat a()"), std::string::npos) << "back in a.glsl, line 3";
+  EXPECT_NE(s.text.find("#line 1000001 1\n// a\n"), std::string::npos) << "line 1 of string 1";
+  EXPECT_NE(s.text.find("#line 2000001 2\nfloat b()"), std::string::npos);
+  EXPECT_NE(s.text.find("#line 1000003 1\nfloat a()"), std::string::npos)
+      << "back in a.glsl, line 3";
   EXPECT_NE(s.text.find("#line 3 0\nvoid main()"), std::string::npos) << "back in main, line 3";
 }
 
@@ -98,6 +99,17 @@ TEST(CompilerLog, MapsMesaNvidiaAndAmdFormats) {
   // Found by fuzz/shader_source_fuzzer.cpp: a string number beyond size_t threw std::out_of_range.
   EXPECT_EQ(mapCompilerLog("99999999999999999999999:2(1): error: x\n", files),
             "source 99999999999999999999999:2:1: error: x\n");
+}
+
+// An included file's line carries its string (N * 10^6 + L): Mesa 22 reports some errors (an
+// unknown function, a bad initializer) with string 0, and the line still names the file.
+TEST(CompilerLog, LinesOfIncludedFilesNameTheirFileWhateverTheStringReported) {
+  const std::vector<std::string> files = {"kernel.comp", "brdf/brdf.glsl", "user.glsl"};
+  EXPECT_EQ(mapCompilerLog("0:2000031(20): error: no function with name 'f'\n", files),
+            "user.glsl:31:20: error: no function with name 'f'\n");
+  EXPECT_EQ(mapCompilerLog("1(1000007) : error C1008: x\n", files),
+            "brdf/brdf.glsl:7: error C1008: x\n");
+  EXPECT_EQ(mapCompilerLog("0:9000001(1): error: x\n", files), "source 9:1:1: error: x\n");
 }
 
 }  // namespace

@@ -87,12 +87,25 @@ float G_SchlickGGX(float NoX, float k) {
   return NoX / max(NoX * (1.0 - k) + k, MIN_DENOMINATOR);
 }
 
-// Smith G with the Schlick-GGX G1 and Karis's k = (r + 1)^2 / 8 for analytic lights. Roughness
-// is clamped as in D_GGX: a lobe whose D is 0.045-rough must be masked as one.
-float G_Smith(float NoV, float NoL, float roughness) {
+// Karis's k = (r + 1)^2 / 8 for analytic lights (Karis 2013 eq. 4), roughness clamped as in
+// D_GGX: a lobe whose D is 0.045-rough must be masked as one.
+float schlickK(float roughness) {
   float r = max(roughness, MIN_ROUGHNESS);
   float k = (r + 1.0) * (r + 1.0) / 8.0;
+  return k;
+}
+
+// Smith G with the Schlick-GGX G1.
+float G_Smith(float NoV, float NoL, float roughness) {
+  float k = schlickK(roughness);
   return G_SchlickGGX(NoV, k) * G_SchlickGGX(NoL, k);
+}
+
+// The same model as a visibility, V = G / (4 NoL NoV) with the denominator cancelled:
+// 1 / (4 (NoV (1 - k) + k) (NoL (1 - k) + k)), finite at NoV = 0 and NoL = 0.
+float V_Smith(float NoV, float NoL, float roughness) {
+  float k = schlickK(roughness);
+  return 0.25 / ((NoV * (1.0 - k) + k) * (NoL * (1.0 - k) + k));
 }
 
 // Schlick 1994 eq. 15.

@@ -3,9 +3,11 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "check/robustness.h"
 #include "check/sweep.h"
 #include "gpu/gl_faults.h"
 #include "gpu/shader_library.h"
@@ -30,10 +32,29 @@ std::string resolvedText(const BrdfUnderTest& brdf) {
   return gpu::loadShaderSourceText(brdf, options).text;
 }
 
+// One accumulator per row, and last the robustness row's, whose components are the rows.
 std::vector<TermAccumulator> accumulatorsOf(const BrdfTermLayout& layout) {
   std::vector<TermAccumulator> out;
-  for (const BrdfTerm* t : layout.terms) out.emplace_back(t->name, t->components, true);
+  std::vector<std::string> rows;
+  for (const BrdfTerm* t : layout.terms) {
+    out.emplace_back(t->name, t->components, true);
+    rows.push_back(t->name);
+  }
+  out.emplace_back(std::string(kRobustnessRow), rows);
   return out;
+}
+
+// A configuration where the model says nothing: each row's GPU values are only asked to be
+// finite, one value per row in the robustness accumulator.
+void checkRobustness(int64_t i, const glm::vec4* record, const BrdfTermLayout& layout,
+                     TermAccumulator& robustness) {
+  for (size_t t = 0; t < layout.terms.size(); ++t) {
+    const glm::vec4* slots = record + layout.first_slot[t];
+    float bad = 0.0f;
+    for (size_t k = 0; k < layout.terms[t]->components.size(); ++k)
+      if (!std::isfinite(slots[k / 4][k % 4])) bad = slots[k / 4][k % 4];
+    robustness.add(i, static_cast<int>(t), bad, G(0.0));
+  }
 }
 
 // Every row of configuration i, each on the GPU's own inputs (its NoH for D_GGX, its f0 for
@@ -42,6 +63,10 @@ std::vector<TermAccumulator> accumulatorsOf(const BrdfTermLayout& layout) {
 void compareSample(int64_t i, const BrdfSample& s, const glm::vec4* record,
                    const BrdfTermLayout& layout, const ref::BrdfModel& model,
                    std::vector<TermAccumulator>& acc) {
+  if (singularityOf(s, model) != Singularity::kNone) {
+    checkRobustness(i, record, layout, acc.back());
+    return;
+  }
   const BrdfTermInputs in = termInputs(s, record, layout, model);
   const double NoV = std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
   for (auto& a : acc) a.setProfileContext(s.color_roughness.w, NoV);
@@ -149,7 +174,7 @@ std::vector<TermStats> BrdfComparer::finish() const {
 }
 
 std::vector<Row> checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
-                           int64_t batch, util::Progress& progress) {
+                           int64_t batch, util::Progress& progress, bool strict) {
   BrdfComparer comparer(kernel.layout(), model);
   std::vector<BrdfSample> samples;
   for (int64_t first = 0; first < sweep.count; first += batch) {
@@ -161,11 +186,16 @@ std::vector<Row> checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref
   std::vector<Row> rows;
   for (auto& stats : comparer.finish()) {
     Row row{"", std::move(stats), "", ""};
+    row.robustness = row.name() == kRobustnessRow;
+    row.enforced = strict;
     const WorstValue& w = row.stats.worst;
     if (w.sample >= 0) {
+      const BrdfSample s = generateSample(sweep, w.sample);
       row.where = "sample " + std::to_string(w.sample) + ", " +
                   row.stats.components.at(static_cast<size_t>(w.component));
-      row.inputs = describeSample(generateSample(sweep, w.sample));
+      row.inputs = describeSample(s);
+      if (row.robustness)
+        row.inputs += "; model undefined: " + std::string(describe(singularityOf(s, model)));
     }
     rows.push_back(std::move(row));
   }

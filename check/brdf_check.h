@@ -61,11 +61,12 @@ class BrdfComparer {
 };
 
 // The whole check: the sweep in batches of `batch` samples through the kernel and the reference,
-// one row per term, each with the place and inputs of its worst value. `progress` advances by
-// the samples of each batch.
+// one row per term, each with the place and inputs of its worst value, and last the robustness
+// row (check/robustness.h; a check only where `strict`). `progress` advances by the samples of
+// each batch.
 std::vector<Row> checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
                            int64_t batch = 1 << 18,
-                           util::Progress& progress = util::silentProgress());
+                           util::Progress& progress = util::silentProgress(), bool strict = false);
 
 // The inputs of one configuration, printed in full ("N = (x, y, z) ..."), for the worst cases.
 std::string describeSample(const BrdfSample& s);

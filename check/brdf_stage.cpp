@@ -47,11 +47,12 @@ StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
                   {"sweep_source", o.sweep_source},
                   {"sweep", nlohmann::json::parse(toJson(o.sweep))},
                   {"model", toJson(o.model)},
+                  {"strict", o.strict},
                   {"tolerance", toleranceJson()}};
   {
     BrdfKernel kernel(o.brdf);
     progress.start("BRDF sweep", o.sweep.count);
-    r.rows = checkBrdf(kernel, o.sweep, o.model, 1 << 18, progress);
+    r.rows = checkBrdf(kernel, o.sweep, o.model, 1 << 18, progress, o.strict);
     progress.finish();
   }
   r.timing.phases.push_back({"sweep", clock.seconds()});

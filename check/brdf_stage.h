@@ -21,6 +21,7 @@ struct BrdfStageOptions {
   std::string sweep_source = "built-in default";  // or the sweep file
   ref::BrdfModel model;
   std::optional<MutantSet> mutants;
+  bool strict = false;  // robustness findings fail the stage (validate --strict)
 };
 
 // id "brdf".

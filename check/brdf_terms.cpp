@@ -76,6 +76,18 @@ std::vector<BrdfTerm> makeTerms() {
                [](const BrdfTermInputs& in, const float*, G* r) {
                  r[0] = ref::G_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
                }});
+  // The visibility V = G / (4 NoL NoV) (Filament's V_SmithGGXCorrelated, Unreal's Vis_*): a row
+  // only where the shader under test defines it; the reference is the cancelled form, finite at
+  // NoV = 0 (reference/smith.h).
+  t.push_back({"V_Smith",
+               {"V"},
+               function("float V_Smith(float NoV, float NoL, float roughness)"),
+               true,
+               false,
+               "o[0].x = V_Smith(t.sv.NoV, t.sv.NoL, t.mat.roughness);",
+               [](const BrdfTermInputs& in, const float*, G* r) {
+                 r[0] = ref::V_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
+               }});
   t.push_back({"F_Schlick", kRgb, function("vec3 F_Schlick(float LoH, vec3 f0)"), false, false,
                "o[0].xyz = F_Schlick(t.sv.LoH, t.f0);",
                [](const BrdfTermInputs& in, const float*, G* r) {

@@ -29,8 +29,13 @@ struct Row {
   TermStats stats;     // stats.term is the row's name: the twin's, e.g. "D_GGX"
   std::string where;   // where the worst value lies: "sample 123, F.r", "pixel (3, 4), sphere"
   std::string inputs;  // that value's inputs in full, where the stage can say them
+  // A robustness row counts a shader's NaN and Inf where the model is undefined or singular
+  // (check/robustness.h): a warning, unless `enforced` (validate --strict) makes it a check.
+  bool robustness = false;
+  bool enforced = true;
   const std::string& name() const { return stats.term; }
-  bool pass() const { return stats.pass(); }
+  bool pass() const { return stats.pass() || (robustness && !enforced); }
+  bool warning() const { return !stats.pass() && pass(); }
 };
 
 // An accuracy measurement. With a threshold it is a check (value <= threshold passes); without

@@ -36,6 +36,7 @@ struct ValidateOptions {
   std::optional<double> min_roughness, min_NoV, light_floor;
   bool no_ibl = false;
   bool no_frame = false;
+  bool strict = false;  // robustness findings fail the run
   std::vector<std::string> ibl_environments;
   bool long_run = false;
   bool quiet = false;

@@ -91,6 +91,7 @@ check::ValidateOptions stageOptions(const ValidateOptions& o) {
   if (o.sweep_file.empty() == false) v.brdf.sweep_source = o.sweep_file;
   if (o.count) v.brdf.sweep.count = *o.count;
   if (o.long_run && !o.count) v.brdf.sweep.count = 10'000'000;
+  v.brdf.strict = o.strict;
   if (!o.brdf_map_file.empty()) v.brdf_map = check::loadBrdfMapping(o.brdf_map_file);
   // Explicit CLI model options override the mapping's "model".
   v.brdf.model =
@@ -180,6 +181,9 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
       ->check(CLI::Range(0.0, 1.0));
   sub->add_flag("--no-ibl", o.no_ibl, "Leave out the image-based lighting checks");
   sub->add_flag("--no-frame", o.no_frame, "Leave out the pixel-level check of a whole frame");
+  sub->add_flag("--strict", o.strict,
+                "Fail the run on a robustness finding (NaN or Inf where the model is undefined: "
+                "V = -L, a mirror's delta, both directions on the horizon); a warning otherwise");
   sub->add_option("--ibl-env", o.ibl_environments,
                   "Environment of the IBL checks (repeatable): a .hdr/.exr file or builtin:NAME; "
                   "default builtin:sky and builtin:studio")

@@ -13,24 +13,30 @@
 
 namespace pbrcheck::ref {
 
-// f_s = F G D / (4 NoL NoV)  (Cook & Torrance 1982; Walter et al. 2007 eq. 20).
+// f_s = F G D / (4 NoL NoV) = F D V  (Cook & Torrance 1982; Walter et al. 2007 eq. 20), evaluated
+// in the visibility form F (D V), whose value at NoV = 0 and NoL = 0 is the model's limit (the G
+// form is 0 / 0 there). The G form F (D G) / max(4 NoL NoV, eps) is a standard form where it
+// agrees (reference/forms.h).
 template <class T>
 Vec3<T> specularBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
   const Vec3<T> f0 = computeF0(mat, model);
   const T D = D_GGX(sv.NoH, mat.roughness, model);
-  const T G = G_Smith(sv.NoV, sv.NoL, mat.roughness, model);
   const Vec3<T> F = F_Schlick(sv.LoH, f0);
-  const Vec3<T> numerator = F * (D * G);
-  return numerator / max(T(4.0) * sv.NoL * sv.NoV, T(model.min_denominator));
+  return anyForm([&] { return F * (D * V_Smith(sv.NoV, sv.NoL, mat.roughness, model)); },
+                 [&] {
+                   const T G = G_Smith(sv.NoV, sv.NoL, mat.roughness, model);
+                   return F * (D * G) / max(T(4.0) * sv.NoL * sv.NoV, T(model.min_denominator));
+                 });
 }
 
-// f_d = diffuse_color / pi (Lambert), optionally weighted by (1 - F) (BrdfModel::diffuse).
+// f_d = diffuse_color / pi (Lambert), optionally weighted by (1 - F) (BrdfModel::diffuse); the
+// 1 / pi as a division or as a product with the literal 1 / pi.
 template <class T>
 Vec3<T> diffuseBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
   Vec3<T> kd = computeDiffuseColor(mat);
   if (model.diffuse == DiffuseModel::kLambertFresnelWeighted)
     kd = kd * (splat(T(1.0)) - F_Schlick(sv.LoH, computeF0(mat, model)));
-  return kd / T(kPi);
+  return anyForm([&] { return kd / T(kPi); }, [&] { return kd * T(kInvPi); });
 }
 
 // Reflected radiance L_o = (f_d + f_s) E_l NoL for incident light E_l (the light's colour times
@@ -38,8 +44,16 @@ Vec3<T> diffuseBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const Brd
 template <class T>
 Vec3<T> computeDirect(const SceneVectors<T>& sv, const MatProps<T>& mat, const Vec3<T>& lightIn,
                       const BrdfModel& model) {
-  const Vec3<T> f = diffuseBRDF(sv, mat, model) + specularBRDF(sv, mat, model);
-  return f * lightIn * sv.NoL;
+  const Vec3<T> fd = diffuseBRDF(sv, mat, model);
+  const Vec3<T> fs = specularBRDF(sv, mat, model);
+  // Forms: (f_d + f_s) E NoL grouped either way, or the lobes lit separately and summed (as the
+  // glTF Sample Viewer accumulates f_diffuse and f_specular).
+  return anyForm([&] { return (fd + fs) * lightIn * sv.NoL; },
+                 [&] { return (fd + fs) * (lightIn * sv.NoL); },
+                 [&] {
+                   const Vec3<T> E = lightIn * sv.NoL;
+                   return fd * E + fs * E;
+                 });
 }
 
 }  // namespace pbrcheck::ref

@@ -39,7 +39,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+
+// The arithmetic below is the inner loop of every bounded reference evaluation: forced inline, so
+// that a term's forms (reference/forms.h) cost their arithmetic and not calls.
+#if defined(__GNUC__)
+#define PBRCHECK_HOT inline __attribute__((always_inline))
+#else
+#define PBRCHECK_HOT inline
+#endif
 
 namespace pbrcheck::ref {
 
@@ -47,8 +57,24 @@ inline constexpr double kUnitRoundoff = 0x1p-24;  // correctly rounded fp32 oper
 inline constexpr double kUlpScale = 0x1p-23;      // one ULP of x is at most 2^-23 |x|
 inline constexpr double kFltMin = 0x1p-126;       // smallest normal float (flush-to-zero loss)
 
-// Bound for an error of `n` ULP on a result of magnitude |x|.
-inline double ulps(double n, double x) { return n * (kUlpScale * std::abs(x) + kFltMin); }
+// One ULP of a float of magnitude |x|: 2^(e - 23) in the binade [2^e, 2^(e + 1)) (between 2^-24
+// and 2^-23 of |x|), the spacing of the denormals below FLT_MIN.
+inline double ulpOf(double x) {
+  x = std::abs(x);
+  if (!(x >= kFltMin)) return 0x1p-149;
+  if (!std::isfinite(x)) return INFINITY;
+  // x's binary exponent field with the mantissa cleared is 2^e; 23 less is 2^(e - 23).
+  uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = (bits & 0x7ff0000000000000ull) - (uint64_t{23} << 52);
+  double ulp = 0.0;
+  std::memcpy(&ulp, &bits, sizeof ulp);
+  return ulp;
+}
+
+// Bound for an error of `n` ULP on a result of magnitude at most |x| (the ULP of |x|'s binade,
+// the largest in [0, |x|]), and the flush of a denormal to zero.
+inline double ulps(double n, double x) { return n * (ulpOf(x) + kFltMin); }
 
 // The mean rounding error allowed a correctly rounded operation over a sweep: 1/8 of its bound.
 // Measured: the f0 + (f90 - f0) x^5 of the shipped F_Schlick(f90), whose x^5 is often below half a
@@ -66,7 +92,8 @@ struct GlslFloat {
   GlslFloat(double c)
       : value(c), bound(std::abs(static_cast<double>(static_cast<float>(c)) - c)), bias(bound) {}
   // A value with an error bound `b`, all of which may be systematic unless `systematic` says less.
-  static GlslFloat withBound(double v, double b, double systematic = INFINITY) {
+  __attribute__((always_inline)) static GlslFloat withBound(double v, double b,
+                                                            double systematic = INFINITY) {
     GlslFloat r;
     r.value = v;
     r.bound = b;
@@ -94,22 +121,24 @@ double propagateBias(F f, GlslFloat x, double lo_domain = -INFINITY) {
   return first + curvature;
 }
 
-inline GlslFloat operator-(GlslFloat a) { return GlslFloat::withBound(-a.value, a.bound, a.bias); }
+PBRCHECK_HOT GlslFloat operator-(GlslFloat a) {
+  return GlslFloat::withBound(-a.value, a.bound, a.bias);
+}
 
-inline GlslFloat operator+(GlslFloat a, GlslFloat b) {
+PBRCHECK_HOT GlslFloat operator+(GlslFloat a, GlslFloat b) {
   // u(|a|+|b|) rather than u|a+b|: a sum that cancels keeps the rounding error of its terms.
   const double v = a.value + b.value;
   return GlslFloat::withBound(
       v, a.bound + b.bound + kUnitRoundoff * (std::abs(a.value) + std::abs(b.value)) + kFltMin,
       a.bias + b.bias + kRoundingBias * (std::abs(a.value) + std::abs(b.value)) + kFltMin);
 }
-inline GlslFloat operator-(GlslFloat a, GlslFloat b) { return a + (-b); }
+PBRCHECK_HOT GlslFloat operator-(GlslFloat a, GlslFloat b) { return a + (-b); }
 
 // x * e where a zero times an unbounded error is 0, not NaN: an exact 0 factor (bound 0, such as
 // a clamped NoL) keeps the product exactly 0 whatever the other factor's uncertainty.
-inline double scaleBound(double x, double e) { return (x == 0.0 || e == 0.0) ? 0.0 : x * e; }
+PBRCHECK_HOT double scaleBound(double x, double e) { return (x == 0.0 || e == 0.0) ? 0.0 : x * e; }
 
-inline GlslFloat operator*(GlslFloat a, GlslFloat b) {
+PBRCHECK_HOT GlslFloat operator*(GlslFloat a, GlslFloat b) {
   const double v = a.value * b.value;
   const double prop = scaleBound(std::abs(a.value), b.bound) +
                       scaleBound(std::abs(b.value), a.bound) + scaleBound(a.bound, b.bound);
@@ -150,11 +179,11 @@ inline bool operator!=(GlslFloat a, GlslFloat b) { return a.value != b.value; }
 // Exact operations (GLSL: min, max, clamp, abs are exact); 1-Lipschitz, so the interval maps.
 // Near their kinks (|a| within its bound of 0; a and b within their bounds of each other) they
 // can turn a symmetric error into a one-sided one: the bias there is the whole bound.
-inline GlslFloat abs(GlslFloat a) {
+PBRCHECK_HOT GlslFloat abs(GlslFloat a) {
   const bool near_kink = std::abs(a.value) <= a.bound;
   return GlslFloat::withBound(std::abs(a.value), a.bound, near_kink ? a.bound : a.bias);
 }
-inline GlslFloat max(GlslFloat a, GlslFloat b) {
+PBRCHECK_HOT GlslFloat max(GlslFloat a, GlslFloat b) {
   const double v = std::max(a.value, b.value);
   const double hi = std::max(a.value + a.bound, b.value + b.bound);
   const double lo = std::max(a.value - a.bound, b.value - b.bound);
@@ -163,7 +192,7 @@ inline GlslFloat max(GlslFloat a, GlslFloat b) {
   const double bias = near_kink ? bound : (a.value > b.value ? a.bias : b.bias);
   return GlslFloat::withBound(v, bound, bias);
 }
-inline GlslFloat min(GlslFloat a, GlslFloat b) { return -max(-a, -b); }
+PBRCHECK_HOT GlslFloat min(GlslFloat a, GlslFloat b) { return -max(-a, -b); }
 
 inline GlslFloat inversesqrt(GlslFloat x) {
   const double v = 1.0 / std::sqrt(x.value);
@@ -205,8 +234,17 @@ inline GlslFloat log2(GlslFloat x) {
 // pow(x, y) for a constant exponent y > 0 and x >= 0, as GLSL defines it: exp2(y * log2(x)).
 // Written out here so that x -> 0 (log2 -> -inf, result -> 0) stays finite in the bound.
 inline GlslFloat pow(GlslFloat x, GlslFloat y) {
-  const auto f = [&](double t) { return std::pow(t, y.value); };
-  const double v = std::pow(x.value, y.value);
+  // The exponents of shaders (2, 4, 5) by products, the rest by std::pow: the same values to a
+  // few double ULP, without six calls of std::pow per evaluation.
+  const int n = static_cast<int>(y.value);
+  const bool small_integer = n == y.value && n >= 1 && n <= 8;
+  const auto f = [&](double t) {
+    if (!small_integer) return std::pow(t, y.value);
+    double r = t;
+    for (int i = 1; i < n; ++i) r *= t;
+    return r;
+  };
+  const double v = f(x.value);
   const double prop = propagateMonotone(f, x.value, x.bound, 0.0);
   double spec = kFltMin;
   if (x.value > 0.0) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reference/forms.h"
 #include "reference/glsl_float.h"
 
 namespace pbrcheck::ref {
@@ -105,6 +106,12 @@ T length(const Vec3<T>& x) {
 template <class T>
 Vec3<T> normalize(const Vec3<T>& x) {
   return x * inversesqrt(dot(x, x));
+}
+// GLSL 4.60 §8.5 defines normalize(x) as x / length(x) and leaves the evaluation to the driver:
+// x * inversesqrt(dot(x, x)) or x / sqrt(dot(x, x)). The bound covers both (reference/forms.h).
+inline Vec3<GlslFloat> normalize(const Vec3<GlslFloat>& x) {
+  const GlslFloat d = dot(x, x);
+  return anyForm([&] { return x * inversesqrt(d); }, [&] { return x / sqrt(d); });
 }
 // reflect(I, N) = I - 2 dot(N, I) N
 template <class T>

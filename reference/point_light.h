@@ -23,15 +23,24 @@ struct PointLight {
 //                    getSquareFalloffAttenuation / getDistanceAttenuation, f = 1e-4)
 //   inverse-square:  1 / max(d^2, f)
 //   khr-range:       saturate(1 - (d / range)^4) / max(d^2, f)      (KHR_lights_punctual)
+// Standard forms (reference/forms.h): d^2 as d * d or pow(d, 2) (the glTF Sample Viewer's),
+// (d / range)^4 by products or pow(x, 4), and the window over d^2 as a quotient or a product
+// with 1 / d^2.
 template <class T>
 T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
-  const T d2 = max(distance * distance, T(model.light_distance_floor));
-  if (model.falloff == LightFalloff::kInverseSquare) return T(1.0) / d2;
-  const T x = distance / range;
-  const T x2 = x * x;
-  const T window = clamp(T(1.0) - x2 * x2, T(0.0), T(1.0));
-  if (model.falloff == LightFalloff::kKhrRange) return window / d2;
-  return window * window / d2;
+  const auto form = [&](bool pows, bool reciprocal) {
+    const T d2 =
+        max(pows ? pow(distance, T(2.0)) : distance * distance, T(model.light_distance_floor));
+    const auto over = [&](T w) { return reciprocal ? w * (T(1.0) / d2) : w / d2; };
+    if (model.falloff == LightFalloff::kInverseSquare) return over(T(1.0));
+    const T x = distance / range;
+    const T x2 = x * x;
+    const T window = clamp(T(1.0) - (pows ? pow(x, T(4.0)) : x2 * x2), T(0.0), T(1.0));
+    if (model.falloff == LightFalloff::kKhrRange) return over(window);
+    return over(window * window);
+  };
+  return anyForm([&] { return form(false, false); }, [&] { return form(true, false); },
+                 [&] { return form(false, true); }, [&] { return form(true, true); });
 }
 
 // Radiance reflected towards V by the surface at P with normal N, lit by one point light.
@@ -41,7 +50,8 @@ Vec3<T> shadePointLight(const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& V,
                         const BrdfModel& model) {
   const Vec3<T> toLight = light.position - P;
   const T distance = length(toLight);
-  const Vec3<T> L = toLight / distance;
+  // L as toLight / distance or normalize(toLight): the same vector, rounded differently.
+  const Vec3<T> L = anyForm([&] { return toLight / distance; }, [&] { return normalize(toLight); });
   const SceneVectors<T> sv = computeSceneVectors(N, V, L, model);
   const Vec3<T> lightIn =
       light.color * (light.intensity * pointLightAttenuation(distance, light.range, model));

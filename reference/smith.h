@@ -1,7 +1,13 @@
-// Smith masking-shadowing: twin of `G_SchlickGGX` and `G_Smith` in brdf/brdf.glsl.
+// Smith masking-shadowing: twin of `G_SchlickGGX`, `G_Smith` and `V_Smith` in brdf/brdf.glsl.
+//
+// Each model is given twice: as G, the fraction of microfacets both visible and lit, and as the
+// visibility V = G / (4 NoL NoV) with that denominator cancelled analytically, which keeps the
+// model's finite limit at NoV = 0 and NoL = 0 where G / (4 NoL NoV) is 0 / 0 (docs/TOLERANCES.md,
+// "Limits"). The standard forms of each (reference/forms.h) share one bound.
 #pragma once
 
 #include "reference/brdf_model.h"
+#include "reference/forms.h"
 #include "reference/glsl_math.h"
 
 namespace pbrcheck::ref {
@@ -21,15 +27,67 @@ T schlickK(T roughness, GeometryModel g) {
   return (roughness + T(1.0)) * (roughness + T(1.0)) / T(8.0);
 }
 
-// Height-correlated Smith GGX (Heitz 2014 eq. 99), as G2 = 4 NoL NoV V with Filament's
-// V = 0.5 / (NoL sqrt(NoV^2 (1 - a2) + a2) + NoV sqrt(NoL^2 (1 - a2) + a2)).
+// The height-correlated Lambda terms NoL sqrt(NoV^2 (1 - a2) + a2) and NoV sqrt(NoL^2 (1 - a2) +
+// a2) (Heitz 2014 eq. 99, as Filament's V_SmithGGXCorrelated), in one of their two sqrt forms:
+// NoV^2 (1 - a2) + a2, or (NoV - a2 NoV) NoV + a2 (Filament's, Frostbite's).
+template <class T>
+T lambdaSum(T NoV, T NoL, T a2, bool factored) {
+  const auto s = [&](T x) {
+    return factored ? sqrt((x - a2 * x) * x + a2) : sqrt(x * x * (T(1.0) - a2) + a2);
+  };
+  return NoL * s(NoV) + NoV * s(NoL);
+}
+
+// Height-correlated Smith GGX as G2 = 2 NoL NoV / (Lambda sums) = 4 NoL NoV V.
 template <class T>
 T G_SmithGgxCorrelated(T NoV, T NoL, T roughness, const BrdfModel& model) {
   const T alpha = roughness * roughness;
   const T a2 = alpha * alpha;
-  const T lambdaV = NoL * sqrt(NoV * NoV * (T(1.0) - a2) + a2);
-  const T lambdaL = NoV * sqrt(NoL * NoL * (T(1.0) - a2) + a2);
-  return T(2.0) * NoL * NoV / max(lambdaV + lambdaL, T(model.min_denominator));
+  const T eps(model.min_denominator);
+  const auto g = [&](bool factored) {
+    return T(2.0) * NoL * NoV / max(lambdaSum(NoV, NoL, a2, factored), eps);
+  };
+  const auto viaV = [&](bool factored) {
+    return T(4.0) * NoL * NoV * (T(0.5) / max(lambdaSum(NoV, NoL, a2, factored), eps));
+  };
+  return anyForm([&] { return g(false); }, [&] { return g(true); }, [&] { return viaV(false); },
+                 [&] { return viaV(true); });
+}
+
+// V = 0.5 / (Lambda sums): finite at NoV = 0 for NoL > 0 (0.5 / (NoL alpha)).
+template <class T>
+T V_SmithGgxCorrelated(T NoV, T NoL, T roughness, const BrdfModel& model) {
+  const T alpha = roughness * roughness;
+  const T a2 = alpha * alpha;
+  const T eps(model.min_denominator);
+  return anyForm([&] { return T(0.5) / max(lambdaSum(NoV, NoL, a2, false), eps); },
+                 [&] { return T(0.5) / max(lambdaSum(NoV, NoL, a2, true), eps); });
+}
+
+// Schlick-GGX: G = G1(NoV) G1(NoL); as one fraction; as 4 NoL NoV V.
+template <class T>
+T G_SmithSchlick(T NoV, T NoL, T k, const BrdfModel& model) {
+  const auto denom = [&](T x) { return x * (T(1.0) - k) + k; };
+  return anyForm([&] { return G_SchlickGGX(NoV, k, model) * G_SchlickGGX(NoL, k, model); },
+                 [&] { return NoV * NoL / max(denom(NoV) * denom(NoL), T(model.min_denominator)); },
+                 [&] {
+                   const T V = T(0.25) / max(denom(NoV) * denom(NoL), T(model.min_denominator));
+                   return T(4.0) * NoL * NoV * V;
+                 });
+}
+
+// V = 1 / (4 (NoV (1 - k) + k) (NoL (1 - k) + k)): finite wherever k > 0. Forms: 0.25 / (..),
+// 1 / (4 ..), and G / max(4 NoL NoV, eps) where that agrees (NoV, NoL > 0).
+template <class T>
+T V_SmithSchlick(T NoV, T NoL, T k, const BrdfModel& model) {
+  const T eps(model.min_denominator);
+  const auto denom = [&](T x) { return x * (T(1.0) - k) + k; };
+  return anyForm([&] { return T(0.25) / max(denom(NoV) * denom(NoL), eps); },
+                 [&] { return T(1.0) / max(T(4.0) * denom(NoV) * denom(NoL), eps); },
+                 [&] {
+                   return G_SchlickGGX(NoV, k, model) * G_SchlickGGX(NoL, k, model) /
+                          max(T(4.0) * NoL * NoV, eps);
+                 });
 }
 
 // G(l, v) in [0, 1]: the fraction of microfacets both visible and lit. Roughness is clamped as
@@ -40,8 +98,16 @@ T G_Smith(T NoV, T NoL, T roughness, const BrdfModel& model) {
   const T r = max(roughness, T(model.min_roughness));
   if (model.geometry == GeometryModel::kSmithGgxHeightCorrelated)
     return G_SmithGgxCorrelated(NoV, NoL, r, model);
-  const T k = schlickK(r, model.geometry);
-  return G_SchlickGGX(NoV, k, model) * G_SchlickGGX(NoL, k, model);
+  return G_SmithSchlick(NoV, NoL, schlickK(r, model.geometry), model);
+}
+
+// The visibility V = G / (4 NoL NoV) of the same model, in its cancelled form.
+template <class T>
+T V_Smith(T NoV, T NoL, T roughness, const BrdfModel& model) {
+  const T r = max(roughness, T(model.min_roughness));
+  if (model.geometry == GeometryModel::kSmithGgxHeightCorrelated)
+    return V_SmithGgxCorrelated(NoV, NoL, r, model);
+  return V_SmithSchlick(NoV, NoL, schlickK(r, model.geometry), model);
 }
 
 }  // namespace pbrcheck::ref

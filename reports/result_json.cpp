@@ -55,6 +55,10 @@ json toJson(const check::Row& row) {
   addTermStats(j, row.stats);
   j["where"] = row.where;
   j["inputs"] = row.inputs;
+  if (row.robustness) {
+    j["robustness"] = true;
+    j["enforced"] = row.enforced;
+  }
   j["pass"] = row.pass();
   return j;
 }
@@ -83,9 +87,13 @@ check::Row readRow(const JsonReader& r) {
                    "bias",
                    "where",
                    "inputs",
+                   "robustness",
+                   "enforced",
                    "pass"});
   check::Row row{r["group"].string(), readTermStats(r, r["name"].string()), r["where"].string(),
                  r["inputs"].string()};
+  if (const auto v = r.optional("robustness")) row.robustness = v->boolean();
+  if (const auto v = r.optional("enforced")) row.enforced = v->boolean();
   agree(r["pass"], row.pass());
   return row;
 }

@@ -56,10 +56,16 @@ void printRows(std::ostream& out, const check::StageResult& s) {
                   r.name().c_str(), static_cast<long long>(t.values), sci(t.max_relative).c_str(),
                   sci(t.p99_relative).c_str(), static_cast<long long>(t.max_ulp), nan_inf.c_str(),
                   static_cast<long long>(t.unbounded), sci(t.max_bound_ratio).c_str(),
-                  static_cast<long long>(t.failures), bias.c_str(), t.pass() ? "pass" : "FAIL",
-                  r.where.c_str());
+                  static_cast<long long>(t.failures), bias.c_str(),
+                  r.warning() ? "warn" : (r.pass() ? "pass" : "FAIL"), r.where.c_str());
     out << line;
   }
+  for (const auto& r : s.rows)
+    if (r.warning())
+      out << "Warning: " << r.name() << ": " << r.stats.failures
+          << " NaN/Inf values where the model is undefined (first at " << r.where
+          << "); a robustness finding, not a failure of the model: exit 0 unless --strict "
+             "(docs/TOLERANCES.md#robustness)\n";
 }
 
 void printWorst(std::ostream& out, const check::StageResult& s) {
@@ -174,6 +180,9 @@ void printVerdict(std::ostream& out, const std::string& command, const check::Re
     out << (k ? "; " : "") << s.id << " " << seconds << ": "
         << count("rows pass", rows, static_cast<int>(s.rows.size()));
     if (measured) out << ", " << count("measurements pass", measured_pass, measured);
+    int warnings = 0;
+    for (const auto& r : s.rows) warnings += r.warning() ? 1 : 0;
+    if (warnings) out << ", " << warnings << " robustness warning" << (warnings > 1 ? "s" : "");
     if (!s.mutants.empty())
       out << ", " << count("mutants caught", s.mutantsCaught(), static_cast<int>(s.mutants.size()));
   }

@@ -16,7 +16,7 @@ TEST_F(BrdfEquivalence, ShippedShaderPassesEveryTermOnTheDefaultSweep) {
   ASSERT_GE(sweep.count, 100000) << "the issue asks for at least 1e5 configurations a term";
   BrdfKernel kernel(shippedBrdf());
   const std::vector<Row> rows = checkBrdf(kernel, sweep, {});
-  ASSERT_EQ(rows.size(), brdfTerms().size()) << "the shipped shader defines every row";
+  ASSERT_EQ(rows.size(), brdfTerms().size() + 1) << "the shipped shader defines every row";
   for (const auto& row : rows) {
     const TermStats& t = row.stats;
     SCOPED_TRACE(t.term);
@@ -31,7 +31,12 @@ TEST_F(BrdfEquivalence, ShippedShaderPassesEveryTermOnTheDefaultSweep) {
   }
   StageResult stage;
   stage.rows = rows;
-  EXPECT_EQ(stage.row("D_GGX")->stats.samples, sweep.count);
+  // Every configuration is checked by the terms or, where the model is undefined, by the
+  // robustness row (the sweep's special configurations: V = -L, a mirror at roughness 0, ...).
+  const int64_t singular = stage.row("robustness")->stats.samples;
+  EXPECT_GT(singular, 0);
+  EXPECT_LT(singular, sweep.count / 50);
+  EXPECT_EQ(stage.row("D_GGX")->stats.samples + singular, sweep.count);
   EXPECT_TRUE(stage.pass());
   EXPECT_TRUE(context().takeDebugMessages().size() < 1000);
 }

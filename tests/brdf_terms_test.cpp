@@ -46,7 +46,7 @@ TEST(BrdfTerms, EveryFunctionOfTheShippedShaderIsARow) {
   std::set<std::string> rows;
   for (const auto& t : brdfTerms()) rows.insert(rowSignature(t));
   // Helpers that the rows check through their callers.
-  const std::set<std::string> helpers = {"G_SchlickGGX(float, float)"};
+  const std::set<std::string> helpers = {"G_SchlickGGX(float, float)", "schlickK(float)"};
   const auto defined = definedFunctions(glsl);
   EXPECT_GE(defined.size(), 12u);
   for (const auto& f : defined)

@@ -5,10 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 
 #include "check/brdf_stage.h"
 #include "check/brdf_terms.h"
 #include "check/sweep.h"
+#include "io/files.h"
 #include "support/fixtures.h"
 #include "support/results.h"
 #include "support/run_command.h"
@@ -49,7 +51,7 @@ TEST_F(Cli, JsonResultIsWrittenWhole) {
   ASSERT_EQ(doc.stages.size(), 1u) << "--no-ibl --no-frame: the BRDF stage alone";
   const auto& brdf = doc.stages[0];
   EXPECT_EQ(brdf.id, "brdf");
-  EXPECT_EQ(brdf.rows.size(), check::brdfTerms().size());
+  EXPECT_EQ(brdf.rows.size(), check::brdfTerms().size() + 1);
   EXPECT_EQ(brdf.parameters["sweep"]["count"].get<int>(), 20000);
   EXPECT_FALSE(doc.provenance.gpu.renderer.empty());
   EXPECT_FALSE(doc.provenance.invocation.command.empty());
@@ -191,6 +193,38 @@ TEST_F(Cli, ProgressBarOnlyOnATerminalOrWhenForced) {
   const auto quiet = runPbrcheck("validate --quiet" + kFast, "PBRCHECK_PROGRESS=1");
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_EQ(quiet.err.find('\r'), std::string::npos) << quiet.err;
+}
+
+}  // namespace
+}  // namespace pbrcheck
+
+namespace pbrcheck {
+namespace {
+
+// A shader that returns NaN only where the model is undefined (its half vector unguarded, NaN at
+// V = -L) gets a robustness warning with exit 0, and fails the run under --strict; the terms pass.
+TEST_F(Cli, ANanWhereTheModelIsUndefinedIsARobustnessWarningUnlessStrict) {
+  std::string glsl = readTextFile(std::string(PBRCHECK_SOURCE_DIR) + "/brdf/brdf.glsl");
+  const std::string guarded = "sv.H = dot(h, h) > 1e-12 ? normalize(h) : N;";
+  ASSERT_NE(glsl.find(guarded), std::string::npos);
+  glsl.replace(glsl.find(guarded), guarded.size(), "sv.H = normalize(h);");
+  std::ofstream(path("unguarded.glsl")) << glsl;
+  const std::string cmd = "validate --brdf " + path("unguarded.glsl") + " --no-ibl --count 20000";
+  const auto warned = runPbrcheck(cmd + " --json " + path("r.json"));
+  EXPECT_EQ(warned.exit_code, 0) << warned.out << warned.err;
+  EXPECT_NE(warned.out.find("Warning: robustness:"), std::string::npos) << warned.out;
+  const auto doc = test::readResult(path("r.json"));
+  const check::Row* robustness = doc.stage("brdf")->row("robustness");
+  ASSERT_NE(robustness, nullptr);
+  EXPECT_TRUE(robustness->warning());
+  EXPECT_GT(robustness->stats.gpu_nan, 0);
+  EXPECT_NE(robustness->inputs.find("half vector undefined"), std::string::npos);
+  for (const auto& row : doc.stage("brdf")->rows)
+    if (!row.robustness) {
+      EXPECT_TRUE(row.stats.pass()) << row.name();
+    }
+  const auto strict = runPbrcheck(cmd + " --strict");
+  EXPECT_EQ(strict.exit_code, 1) << strict.out;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "reference/cook_torrance.h"
 #include "reference/smith.h"
 
 namespace pbrcheck::ref {
@@ -77,6 +78,48 @@ TEST(Smith, SchlickIblMatchesExactGgxAtAlphaOne) {
     const double tan2 = (1.0 - NoX * NoX) / (NoX * NoX);
     const double exact = 2.0 / (1.0 + std::sqrt(1.0 + tan2));
     EXPECT_NEAR(G_SchlickGGX(NoX, schlickK(1.0, GeometryModel::kSmithSchlickIbl), m), exact, 1e-15);
+  }
+}
+
+// V = G / (4 NoL NoV) in its cancelled form is the visibility: equal to G / (4 NoL NoV) wherever
+// that is defined, for every model.
+TEST(Smith, VisibilityIsGOverFourNoLNoV) {
+  for (auto g : kModels) {
+    const BrdfModel m = with(g);
+    for (double r : {0.045, 0.3, 0.7, 1.0})
+      for (double NoV : {1e-3, 0.2, 0.9})
+        for (double NoL : {1e-3, 0.5, 1.0})
+          EXPECT_NEAR(V_Smith(NoV, NoL, r, m), G_Smith(NoV, NoL, r, m) / (4.0 * NoL * NoV),
+                      1e-12 * V_Smith(NoV, NoL, r, m));
+  }
+}
+
+// The reference is right at the limit NoV -> 0 (docs/TOLERANCES.md, "Limits"): with --min-nov 0
+// the specular lobe at NoV = 0 is the model's finite, non-zero limit, which the G form's 0 / 0
+// lost; and the lobe at NoV = eps approaches it continuously, |f(eps) - f(0)| <= C eps with C
+// of the order of 1 / alpha (the height-correlated V's slope), so that --min-nov 0 and
+// --min-nov 1e-6 differ by O(1e-6 / alpha), not by the whole lobe.
+TEST(Smith, SpecularLobeIsContinuousAtGrazingView) {
+  for (auto g : kModels) {
+    BrdfModel m = with(g);
+    m.min_NoV = 0.0;
+    MatProps<double> mat;
+    mat.metalness = 1.0;
+    for (double r : {0.045, 0.5, 1.0}) {
+      mat.roughness = r;
+      SceneVectors<double> sv{};
+      sv.NoL = 0.6;
+      sv.NoH = 0.8;
+      sv.LoH = 0.5;
+      sv.NoV = 0.0;
+      const double f0 = specularBRDF(sv, mat, m).x;
+      ASSERT_TRUE(std::isfinite(f0) && f0 > 0.0) << name(g) << " r " << r << ": " << f0;
+      for (double eps : {1e-3, 1e-6, 1e-9}) {
+        sv.NoV = eps;
+        const double rel = std::abs(specularBRDF(sv, mat, m).x - f0) / f0;
+        EXPECT_LE(rel, eps * (2.0 / (r * r) + 10.0)) << name(g) << " r " << r << " NoV " << eps;
+      }
+    }
   }
 }
 

@@ -45,7 +45,9 @@ float V_SmithGGXCorrelated(float NoV, float NoL, float roughness) {
   return 0.5 / (GGXV + GGXL);
 }
 
-// The entry point pbrcheck checks is G itself: G = 4 NoL NoV V.
+// The optional entry point V_Smith is the visibility itself (the row V_Smith); G_Smith is G = 4 NoL NoV V.
+float V_Smith(float NoV, float NoL, float roughness) { return V_SmithGGXCorrelated(NoV, NoL, roughness); }
+
 float G_Smith(float NoV, float NoL, float roughness) {
   return 4.0 * NoL * NoV * V_SmithGGXCorrelated(NoV, NoL, roughness);
 }

@@ -87,8 +87,18 @@ std::string brdfLocals() {
   for (const char* c : {"NoL", "NoV", "NoH", "LoH"})
     s += std::string("  float ") + c + " = sv." + c + ";\n";
   return s + "  float VoH = sv.LoH;\n" + kMaterial + roughnessLocals("mat.roughness") +
-         "  vec3 f0 = computeF0(mat);\n  float f90 = 1.0;\n"
+         "  vec3 f0 = computeF0(mat);\n  float f90 = pbrcheck_f90(f0);\n"
          "  vec3 diffuse_color = computeDiffuseColor(mat);\n";
+}
+
+// The variable f90 of the "F", "specular" and "diffuse" entries: the model's (reference/fresnel.h).
+std::string grazingReflectance(const ref::BrdfModel& model) {
+  std::string s = "float pbrcheck_f90(vec3 f0) {\n";
+  if (model.f90 == ref::GrazingReflectance::kFilament)
+    return s + "  return clamp(dot(f0, vec3(50.0 * 0.33)), 0.0, 1.0);\n}\n\n";
+  if (model.f90 == ref::GrazingReflectance::kUnreal)
+    return s + "  return clamp(50.0 * f0.g, 0.0, 1.0);\n}\n\n";
+  return s + "  return 1.0;\n}\n\n";
 }
 
 std::string constants(const ref::BrdfModel& model) {
@@ -98,7 +108,8 @@ std::string constants(const ref::BrdfModel& model) {
          "const float pbrcheck_MIN_NOV = " + literal(model.min_NoV) + ";\n" +
          "const float pbrcheck_MIN_DENOMINATOR = " + literal(model.min_denominator) + ";\n" +
          "const float pbrcheck_DIELECTRIC_F0 = " + literal(model.dielectric_f0) + ";\n" +
-         "const float pbrcheck_LIGHT_FLOOR = " + literal(model.light_distance_floor) + ";\n\n";
+         "const float pbrcheck_LIGHT_FLOOR = " + literal(model.light_distance_floor) + ";\n\n" +
+         grazingReflectance(model);
 }
 
 // One entry point: `head`, `locals`, then the mapped expression of `key` or `standard`.
@@ -157,7 +168,7 @@ void terms(GlueWriter& w, const BrdfMapping& m) {
     entryPoint(w, m, "G", "float G_Smith" + args, smith, "");
   }
   entryPoint(w, m, "F", "vec3 F_Schlick(float LoH, vec3 f0)",
-             "  float VoH = LoH;\n  float f90 = 1.0;\n", "");
+             "  float VoH = LoH;\n  float f90 = pbrcheck_f90(f0);\n", "");
 }
 
 std::string standardSpecular(const BrdfMapping& m) {
@@ -181,6 +192,7 @@ std::string standardDiffuse(const ref::BrdfModel& model) {
 // The falloff of the model, in the reference's order of operations (reference/point_light.h).
 std::string standardAttenuation(const ref::BrdfModel& model) {
   std::string s = "  float d2 = max(distance * distance, pbrcheck_LIGHT_FLOOR);\n";
+  if (model.falloff == ref::LightFalloff::kDirectional) return "  return 1.0;\n";
   if (model.falloff == ref::LightFalloff::kInverseSquare) return s + "  return 1.0 / d2;\n";
   s += "  float x = distance / range;\n  float x2 = x * x;\n"
        "  float window = clamp(1.0 - x2 * x2, 0.0, 1.0);\n";

@@ -29,6 +29,7 @@ struct MappedModel {
   std::optional<ref::GeometryModel> geometry;
   std::optional<ref::DiffuseModel> diffuse;
   std::optional<ref::LightFalloff> falloff;
+  std::optional<ref::GrazingReflectance> f90;
   std::optional<double> light_floor, min_roughness, min_NoV;
 };
 

@@ -13,6 +13,7 @@ nlohmann::json toJson(const ref::BrdfModel& m) {
   return {{"geometry", std::string(ref::name(m.geometry))},
           {"diffuse", std::string(ref::name(m.diffuse))},
           {"light", std::string(ref::name(m.falloff))},
+          {"f90", std::string(ref::name(m.f90))},
           {"light_distance_floor", m.light_distance_floor},
           {"min_roughness", m.min_roughness},
           {"min_NoV", m.min_NoV},

@@ -91,7 +91,7 @@ std::vector<BrdfTerm> makeTerms() {
   t.push_back({"F_Schlick", kRgb, function("vec3 F_Schlick(float LoH, vec3 f0)"), false, false,
                "o[0].xyz = F_Schlick(t.sv.LoH, t.f0);",
                [](const BrdfTermInputs& in, const float*, G* r) {
-                 store3(r, ref::F_Schlick(in.gpu.sv.LoH, in.gpu.f0));
+                 store3(r, ref::F_Model(in.gpu.sv.LoH, in.gpu.f0, *in.model));
                }});
   // Schlick with a grazing reflectance f90, where f90 is Filament's saturate(dot(f0, 50 * 0.33))
   // (Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", p. 15): a row only where the shader

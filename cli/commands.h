@@ -32,7 +32,7 @@ struct ValidateOptions {
   bool mutants = false;
   std::string mutants_file;
   bool print_sweep = false;
-  std::string geometry, diffuse, light;
+  std::string geometry, diffuse, light, f90;
   std::optional<double> min_roughness, min_NoV, light_floor;
   bool no_ibl = false;
   bool no_frame = false;

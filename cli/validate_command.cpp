@@ -36,7 +36,9 @@ ref::BrdfModel modelFrom(const ValidateOptions& o, ref::BrdfModel m) {
   parseInto(m.diffuse, "--diffuse", o.diffuse, ref::parseDiffuseModel,
             "model (lambert, lambert-fresnel-weighted)");
   parseInto(m.falloff, "--light", o.light, ref::parseLightFalloff,
-            "falloff (windowed, inverse-square, khr-range)");
+            "falloff (windowed, inverse-square, khr-range, directional)");
+  parseInto(m.f90, "--f90", o.f90, ref::parseGrazingReflectance,
+            "grazing reflectance (one, filament, unreal)");
   if (o.light_floor) m.light_distance_floor = *o.light_floor;
   if (o.min_roughness) m.min_roughness = *o.min_roughness;
   if (o.min_NoV) m.min_NoV = *o.min_NoV;
@@ -122,7 +124,9 @@ void printInputs(std::ostream& out, const check::ValidateOptions& v) {
       << "Reference model: geometry " << ref::name(m.geometry) << ", diffuse "
       << ref::name(m.diffuse) << ", light " << ref::name(m.falloff) << " (d^2 floor "
       << m.light_distance_floor << "), min roughness " << m.min_roughness << ", min NoV "
-      << m.min_NoV << "\n"
+      << m.min_NoV
+      << (m.f90 == ref::GrazingReflectance::kOne ? "" : ", f90 " + std::string(ref::name(m.f90)))
+      << "\n"
       << "Sweep: " << v.brdf.sweep.count << " configurations, seed " << v.brdf.sweep.seed << " ("
       << v.brdf.sweep_source << ")\n"
       << "Tolerance: |gpu - ref| <= " << check::kBoundSafetyFactor
@@ -170,6 +174,9 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
   sub->add_option("--light", o.light,
                   "Point light falloff of the reference: windowed (default; Karis 2013), "
                   "inverse-square, khr-range (KHR_lights_punctual)");
+  sub->add_option("--f90", o.f90,
+                  "Schlick's grazing reflectance f90 in the reference: one (default), filament "
+                  "(saturate(dot(f0, 50 * 0.33))), unreal (saturate(50 f0.g))");
   sub->add_option("--light-floor", o.light_floor,
                   "Floor of d^2 in the falloff, max(d^2, floor) (default 1e-4; 0 for a plain "
                   "1 / d^2)")

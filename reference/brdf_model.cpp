@@ -32,13 +32,34 @@ std::string_view name(LightFalloff f) {
       return "inverse-square";
     case LightFalloff::kKhrRange:
       return "khr-range";
+    case LightFalloff::kDirectional:
+      return "directional";
   }
   return "?";
 }
 
+std::string_view name(GrazingReflectance f) {
+  switch (f) {
+    case GrazingReflectance::kOne:
+      return "one";
+    case GrazingReflectance::kFilament:
+      return "filament";
+    case GrazingReflectance::kUnreal:
+      return "unreal";
+  }
+  return "?";
+}
+
+std::optional<GrazingReflectance> parseGrazingReflectance(std::string_view s) {
+  for (auto f :
+       {GrazingReflectance::kOne, GrazingReflectance::kFilament, GrazingReflectance::kUnreal})
+    if (name(f) == s) return f;
+  return std::nullopt;
+}
+
 std::optional<LightFalloff> parseLightFalloff(std::string_view s) {
   for (auto f : {LightFalloff::kWindowedInverseSquare, LightFalloff::kInverseSquare,
-                 LightFalloff::kKhrRange})
+                 LightFalloff::kKhrRange, LightFalloff::kDirectional})
     if (name(f) == s) return f;
   return std::nullopt;
 }

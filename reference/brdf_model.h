@@ -35,12 +35,23 @@ enum class LightFalloff {
   // clamp(1 - (d / range)^4, 0, 1) / max(d^2, floor): the range window that KHR_lights_punctual
   // recommends (glTF Sample Viewer's getRangeAttenuation), not squared.
   kKhrRange,
+  // 1: a directional light, whose intensity arrives unattenuated from the direction of its
+  // position (KHR_lights_punctual's "directional"; Filament's directional light).
+  kDirectional,
+};
+
+// Schlick's grazing reflectance f90.
+enum class GrazingReflectance {
+  kOne,       // f90 = 1 (Schlick 1994)
+  kFilament,  // f90 = saturate(dot(f0, 50 * 0.33)) (Filament; Lagarde & de Rousiers 2014 p. 15)
+  kUnreal,    // f90 = saturate(50 f0.g) (Unreal's F_Schlick)
 };
 
 struct BrdfModel {
   GeometryModel geometry = GeometryModel::kSmithSchlickDirect;
   DiffuseModel diffuse = DiffuseModel::kLambert;
   LightFalloff falloff = LightFalloff::kWindowedInverseSquare;
+  GrazingReflectance f90 = GrazingReflectance::kOne;
   // The floor of d^2 in the falloff, which keeps a light at d -> 0 finite (Filament's 1e-4); 0
   // for a shader that divides by d^2 as it is.
   double light_distance_floor = 1e-4;
@@ -59,6 +70,8 @@ struct BrdfModel {
 std::string_view name(GeometryModel g);
 std::string_view name(DiffuseModel d);
 std::string_view name(LightFalloff f);
+std::string_view name(GrazingReflectance f);
+std::optional<GrazingReflectance> parseGrazingReflectance(std::string_view s);
 std::optional<LightFalloff> parseLightFalloff(std::string_view s);
 std::optional<GeometryModel> parseGeometryModel(std::string_view s);
 std::optional<DiffuseModel> parseDiffuseModel(std::string_view s);

@@ -21,7 +21,7 @@ template <class T>
 Vec3<T> specularBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
   const Vec3<T> f0 = computeF0(mat, model);
   const T D = D_GGX(sv.NoH, mat.roughness, model);
-  const Vec3<T> F = F_Schlick(sv.LoH, f0);
+  const Vec3<T> F = F_Model(sv.LoH, f0, model);
   return anyForm([&] { return F * (D * V_Smith(sv.NoV, sv.NoL, mat.roughness, model)); },
                  [&] {
                    const T G = G_Smith(sv.NoV, sv.NoL, mat.roughness, model);
@@ -35,7 +35,7 @@ template <class T>
 Vec3<T> diffuseBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
   Vec3<T> kd = computeDiffuseColor(mat);
   if (model.diffuse == DiffuseModel::kLambertFresnelWeighted)
-    kd = kd * (splat(T(1.0)) - F_Schlick(sv.LoH, computeF0(mat, model)));
+    kd = kd * (splat(T(1.0)) - F_Model(sv.LoH, computeF0(mat, model), model));
   return anyForm([&] { return kd / T(kPi); }, [&] { return kd * T(kInvPi); });
 }
 

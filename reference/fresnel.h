@@ -1,6 +1,7 @@
 // Schlick's Fresnel approximation: twin of both `F_Schlick` in brdf/brdf.glsl.
 #pragma once
 
+#include "reference/brdf_model.h"
 #include "reference/forms.h"
 #include "reference/glsl_math.h"
 
@@ -41,6 +42,23 @@ Vec3<T> F_Schlick(T LoH, const Vec3<T>& f0, T f90) {
   };
   return anyForm([&] { return forms(by_products); },
                  [&] { return forms(schlickWeight(LoH, false)); });
+}
+
+// The model's f90 for a reflectance f0 (BrdfModel::f90): 1, Filament's
+// saturate(dot(f0, 50 * 0.33)), or Unreal's saturate(50 f0.g).
+template <class T>
+T grazingReflectance(const Vec3<T>& f0, GrazingReflectance g) {
+  if (g == GrazingReflectance::kFilament)
+    return clamp(dot(f0, splat(T(50.0) * T(0.33))), T(0.0), T(1.0));
+  if (g == GrazingReflectance::kUnreal) return clamp(T(50.0) * f0.y, T(0.0), T(1.0));
+  return T(1.0);
+}
+
+// The model's Fresnel term: Schlick with f90 = 1, or with the f90 the model derives from f0.
+template <class T>
+Vec3<T> F_Model(T LoH, const Vec3<T>& f0, const BrdfModel& model) {
+  if (model.f90 == GrazingReflectance::kOne) return F_Schlick(LoH, f0);
+  return F_Schlick(LoH, f0, grazingReflectance(f0, model.f90));
 }
 
 }  // namespace pbrcheck::ref

@@ -23,11 +23,13 @@ struct PointLight {
 //                    getSquareFalloffAttenuation / getDistanceAttenuation, f = 1e-4)
 //   inverse-square:  1 / max(d^2, f)
 //   khr-range:       saturate(1 - (d / range)^4) / max(d^2, f)      (KHR_lights_punctual)
+//   directional:     1                                               (no falloff)
 // Standard forms (reference/forms.h): d^2 as d * d or pow(d, 2) (the glTF Sample Viewer's),
 // (d / range)^4 by products or pow(x, 4), and the window over d^2 as a quotient or a product
 // with 1 / d^2.
 template <class T>
 T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
+  if (model.falloff == LightFalloff::kDirectional) return T(1.0);
   const auto form = [&](bool pows, bool reciprocal) {
     const T d2 =
         max(pows ? pow(distance, T(2.0)) : distance * distance, T(model.light_distance_floor));

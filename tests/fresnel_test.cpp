@@ -42,4 +42,25 @@ TEST(Fresnel, WhiteReflectorIsOne) {
 }
 
 }  // namespace
+// The model's f90 (--f90): 1; Filament's saturate(dot(f0, 50 * 0.33)), which is 1 for every
+// f0 of 2% or more in each channel and darkens the grazing reflection below; Unreal's
+// saturate(50 f0.g). F_Model is Schlick with that f90: f0 at normal incidence, f90 at grazing.
+TEST(Fresnel, GrazingReflectanceOfEachModel) {
+  using ref::GrazingReflectance;
+  const ref::Vec3<double> dielectric{0.04, 0.04, 0.04}, dark{0.004, 0.01, 0.002};
+  EXPECT_EQ(ref::grazingReflectance(dark, GrazingReflectance::kOne), 1.0);
+  EXPECT_EQ(ref::grazingReflectance(dielectric, GrazingReflectance::kFilament), 1.0);
+  EXPECT_NEAR(ref::grazingReflectance(dark, GrazingReflectance::kFilament), 16.5 * 0.016, 1e-12);
+  EXPECT_NEAR(ref::grazingReflectance(dark, GrazingReflectance::kUnreal), 0.5, 1e-12);
+  for (auto g :
+       {GrazingReflectance::kOne, GrazingReflectance::kFilament, GrazingReflectance::kUnreal}) {
+    ref::BrdfModel m;
+    m.f90 = g;
+    const double f90 = ref::grazingReflectance(dark, g);
+    EXPECT_NEAR(ref::F_Model(1.0, dark, m).y, dark.y, 1e-15) << ref::name(g);
+    EXPECT_NEAR(ref::F_Model(0.0, dark, m).y, f90, 1e-15) << ref::name(g);
+    EXPECT_EQ(ref::parseGrazingReflectance(ref::name(g)), g);
+  }
+}
+
 }  // namespace pbrcheck::ref

@@ -93,6 +93,19 @@ TEST_P(Gallery, ItsApproximationFailsTheExactModel) {
   EXPECT_FALSE(doc.stage("brdf")->pass());
 }
 
+// Two of the approximations are models pbrcheck can now be told: Filament's f90 derived from f0
+// (--f90 filament) and the glTF viewer's directional light (--light directional). Each passes
+// under its option, and the same file still fails the exact default.
+TEST(GalleryModelOptions, TheF90AndDirectionalVariantsPassTheirOptions) {
+  for (const auto& [file, option] :
+       {std::pair<std::string, std::string>{"filament_engine_approx", "--f90 filament"},
+        {"gltf_sample_viewer_approx", "--light directional"}}) {
+    const auto r = test::runPbrcheck("validate --brdf-map " + kGallery + file +
+                                     ".json --no-ibl --count 200000 " + option);
+    EXPECT_EQ(r.exit_code, 0) << file << " " << option << "\n" << r.out << r.err;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Styles, Gallery, ::testing::ValuesIn(kStyles),
                          [](const auto& style) { return style.param.name; });
 

@@ -57,6 +57,14 @@ TEST(LightFalloff, KhrRangeIsTheUnsquaredWindow) {
   EXPECT_EQ(ref::pointLightAttenuation(10.0, 10.0, khr), 0.0);
 }
 
+// A directional light has no falloff: its intensity arrives whole at every distance and range.
+TEST(LightFalloff, DirectionalIsOneAtEveryDistance) {
+  const auto m = withFalloff(LightFalloff::kDirectional);
+  for (double d : {0.0, 1e-3, 1.0, 30.0, 1e6})
+    EXPECT_EQ(ref::pointLightAttenuation(d, 5.0, m), 1.0) << d;
+  EXPECT_EQ(ref::parseLightFalloff("directional"), LightFalloff::kDirectional);
+}
+
 TEST(LightFalloff, NamesRoundTrip) {
   for (auto f : {LightFalloff::kWindowedInverseSquare, LightFalloff::kInverseSquare,
                  LightFalloff::kKhrRange})

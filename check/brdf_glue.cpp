@@ -182,7 +182,22 @@ std::string standardSpecular(const BrdfMapping& m) {
          "  return F * (D * G) / max(4.0 * sv.NoL * sv.NoV, pbrcheck_MIN_DENOMINATOR);\n";
 }
 
+// Burley 2012 §5.3, in the reference's order of operations (reference/burley.h): r the clamped
+// perceptual roughness, or alpha = r^2 for burley-alpha.
+std::string burleyDiffuse(const ref::BrdfModel& model) {
+  std::string s = "  float r = max(mat.roughness, pbrcheck_MIN_ROUGHNESS);\n";
+  if (model.diffuse == ref::DiffuseModel::kBurleyAlpha) s += "  r = r * r;\n";
+  return s +
+         "  float fd90 = 0.5 + 2.0 * r * sv.LoH * sv.LoH;\n"
+         "  float light_scatter = 1.0 + (fd90 - 1.0) * pow(1.0 - sv.NoL, 5.0);\n"
+         "  float view_scatter = 1.0 + (fd90 - 1.0) * pow(1.0 - sv.NoV, 5.0);\n"
+         "  return computeDiffuseColor(mat) / pbrcheck_PI * (light_scatter * view_scatter);\n";
+}
+
 std::string standardDiffuse(const ref::BrdfModel& model) {
+  if (model.diffuse == ref::DiffuseModel::kBurley ||
+      model.diffuse == ref::DiffuseModel::kBurleyAlpha)
+    return burleyDiffuse(model);
   if (model.diffuse == ref::DiffuseModel::kLambertFresnelWeighted)
     return "  pbrcheck_sv = sv;\n  return computeDiffuseColor(mat) *\n"
            "         (vec3(1.0) - F_Schlick(sv.LoH, computeF0(mat))) / pbrcheck_PI;\n";

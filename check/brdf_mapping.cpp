@@ -146,7 +146,7 @@ MappedModel parseModel(const JsonReader& r) {
   m.geometry = modelChoice(r.optional("geometry"), ref::parseGeometryModel,
                            "smith-schlick-direct, smith-schlick-ibl, smith-ggx-height-correlated");
   m.diffuse = modelChoice(r.optional("diffuse"), ref::parseDiffuseModel,
-                          "lambert, lambert-fresnel-weighted");
+                          "lambert, lambert-fresnel-weighted, burley, burley-alpha");
   m.falloff = modelChoice(r.optional("light"), ref::parseLightFalloff,
                           "windowed, inverse-square, khr-range, directional");
   m.f90 = modelChoice(r.optional("f90"), ref::parseGrazingReflectance, "one, filament, unreal");

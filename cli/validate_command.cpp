@@ -34,7 +34,7 @@ ref::BrdfModel modelFrom(const ValidateOptions& o, ref::BrdfModel m) {
   parseInto(m.geometry, "--geometry", o.geometry, ref::parseGeometryModel,
             "model (smith-schlick-direct, smith-schlick-ibl, smith-ggx-height-correlated)");
   parseInto(m.diffuse, "--diffuse", o.diffuse, ref::parseDiffuseModel,
-            "model (lambert, lambert-fresnel-weighted)");
+            "model (lambert, lambert-fresnel-weighted, burley, burley-alpha)");
   parseInto(m.falloff, "--light", o.light, ref::parseLightFalloff,
             "falloff (windowed, inverse-square, khr-range, directional)");
   parseInto(m.f90, "--f90", o.f90, ref::parseGrazingReflectance,
@@ -170,10 +170,12 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
                   "Geometry term of the reference: smith-schlick-direct (default), "
                   "smith-schlick-ibl, smith-ggx-height-correlated");
   sub->add_option("--diffuse", o.diffuse,
-                  "Diffuse term of the reference: lambert (default), lambert-fresnel-weighted");
+                  "Diffuse term of the reference: lambert (default), lambert-fresnel-weighted, "
+                  "burley (Burley 2012 with perceptual roughness: Unreal, Godot), burley-alpha "
+                  "(with alpha = roughness^2: Filament)");
   sub->add_option("--light", o.light,
                   "Point light falloff of the reference: windowed (default; Karis 2013), "
-                  "inverse-square, khr-range (KHR_lights_punctual)");
+                  "inverse-square, khr-range (KHR_lights_punctual), directional (no falloff)");
   sub->add_option("--f90", o.f90,
                   "Schlick's grazing reflectance f90 in the reference: one (default), filament "
                   "(saturate(dot(f0, 50 * 0.33))), unreal (saturate(50 f0.g))");

@@ -20,6 +20,10 @@ std::string_view name(DiffuseModel d) {
       return "lambert";
     case DiffuseModel::kLambertFresnelWeighted:
       return "lambert-fresnel-weighted";
+    case DiffuseModel::kBurley:
+      return "burley";
+    case DiffuseModel::kBurleyAlpha:
+      return "burley-alpha";
   }
   return "?";
 }
@@ -72,7 +76,8 @@ std::optional<GeometryModel> parseGeometryModel(std::string_view s) {
 }
 
 std::optional<DiffuseModel> parseDiffuseModel(std::string_view s) {
-  for (auto d : {DiffuseModel::kLambert, DiffuseModel::kLambertFresnelWeighted})
+  for (auto d : {DiffuseModel::kLambert, DiffuseModel::kLambertFresnelWeighted,
+                 DiffuseModel::kBurley, DiffuseModel::kBurleyAlpha})
     if (name(d) == s) return d;
   return std::nullopt;
 }

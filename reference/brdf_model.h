@@ -21,8 +21,14 @@ enum class GeometryModel {
 };
 
 enum class DiffuseModel {
-  kLambert,                // diffuse_color / pi
-  kLambertFresnelWeighted  // (1 - F) diffuse_color / pi (LearnOpenGL's kD = 1 - kS)
+  kLambert,                 // diffuse_color / pi
+  kLambertFresnelWeighted,  // (1 - F) diffuse_color / pi (LearnOpenGL's kD = 1 - kS)
+  // (diffuse_color / pi) F_S(NoL) F_S(NoV), F_S(x) = 1 + (fd90 - 1)(1 - x)^5,
+  // fd90 = 0.5 + 2 r LoH^2 with r the perceptual roughness: Burley 2012, "Physically-Based
+  // Shading at Disney", §5.3 (Unreal's Diffuse_Burley, Godot's DIFFUSE_BURLEY).
+  kBurley,
+  // The same with r = alpha = roughness^2 (Filament's Fd_Burley(pixel.roughness, ...)).
+  kBurleyAlpha,
 };
 
 // A point light's falloff with distance d (reference/point_light.h).

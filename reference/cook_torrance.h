@@ -3,6 +3,7 @@
 #pragma once
 
 #include "reference/brdf_model.h"
+#include "reference/burley.h"
 #include "reference/constants.h"
 #include "reference/fresnel.h"
 #include "reference/ggx.h"
@@ -30,10 +31,12 @@ Vec3<T> specularBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const Br
 }
 
 // f_d = diffuse_color / pi (Lambert), optionally weighted by (1 - F) (BrdfModel::diffuse); the
-// 1 / pi as a division or as a product with the literal 1 / pi.
+// 1 / pi as a division or as a product with the literal 1 / pi. Or Burley's lobe
+// (reference/burley.h).
 template <class T>
 Vec3<T> diffuseBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
   Vec3<T> kd = computeDiffuseColor(mat);
+  if (isBurley(model.diffuse)) return burleyDiffuse(sv, kd, mat.roughness, model);
   if (model.diffuse == DiffuseModel::kLambertFresnelWeighted)
     kd = kd * (splat(T(1.0)) - F_Model(sv.LoH, computeF0(mat, model), model));
   return anyForm([&] { return kd / T(kPi); }, [&] { return kd * T(kInvPi); });

@@ -11,6 +11,7 @@ endfunction()
 pbrcheck_test(ggx_test ggx_test.cpp)
 pbrcheck_test(smith_test smith_test.cpp)
 pbrcheck_test(fresnel_test fresnel_test.cpp)
+pbrcheck_test(diffuse_test diffuse_test.cpp)
 pbrcheck_test(reciprocity_test reciprocity_test.cpp)
 pbrcheck_test(white_furnace_test white_furnace_test.cpp)
 pbrcheck_test(glsl_float_test glsl_float_test.cpp)
@@ -26,6 +27,10 @@ pbrcheck_test(brdf_mapping_cli_test brdf_mapping_cli_test.cpp)
 add_dependencies(brdf_mapping_cli_test pbrcheck)
 pbrcheck_test(gallery_test gallery_test.cpp)
 add_dependencies(gallery_test pbrcheck)
+# The mutants of the non-default model options, seeded into the gallery's files.
+pbrcheck_test(model_mutants_test model_mutants_test.cpp)
+add_dependencies(model_mutants_test pbrcheck)
+set_tests_properties(gallery_test model_mutants_test PROPERTIES LABELS gallery)
 pbrcheck_test(brdf_equivalence_test brdf_equivalence_test.cpp)
 pbrcheck_test(mutation_test mutation_test.cpp)
 pbrcheck_test(bias_test bias_test.cpp)
@@ -92,10 +97,11 @@ add_dependencies(watchdog_test pbrcheck)
 
 # The unit tests: no GPU, no EGL context, no pbrcheck binary (ctest -L unit; what CI runs under
 # AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
-set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test reciprocity_test white_furnace_test
-    glsl_float_test shader_source_test sweep_test term_stats_test chi2_test scene_test mesh_test
-    textures_test bench_compare_test dfg_test cubemap_test irradiance_test environment_test
-    image_io_test progress_test stage_test result_json_test brdf_terms_test brdf_mapping_test)
+set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test reciprocity_test
+    white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test chi2_test
+    scene_test mesh_test textures_test bench_compare_test dfg_test cubemap_test irradiance_test
+    environment_test image_io_test progress_test stage_test result_json_test brdf_terms_test
+    brdf_mapping_test)
 set_tests_properties(${PBRCHECK_UNIT_TESTS} PROPERTIES LABELS unit)
 if(PBRCHECK_SANITIZE)
   # Leaks inside third-party libraries only are suppressed (cmake/lsan.supp).

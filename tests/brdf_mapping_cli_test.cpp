@@ -85,6 +85,29 @@ TEST_F(BrdfMapCli, FailsInTheGeometryRowsAgainstAModelItDoesNotImplement) {
     EXPECT_TRUE(brdf.row(row)->stats.pass()) << row;
 }
 
+// An unmapped "diffuse" is the model's: under --diffuse burley and burley-alpha the glue's own
+// Burley lobe (check/brdf_glue.cpp) passes the reference's (reference/burley.h), and the model is
+// recorded.
+TEST_F(BrdfMapCli, TheUnmappedDiffuseIsTheModelsBurleyLobe) {
+  for (const char* model : {"burley", "burley-alpha"}) {
+    const auto r = runPbrcheck("validate --brdf-map " + kMap + kFast + " --diffuse " + model +
+                               " --json " + path("r.json"));
+    ASSERT_EQ(r.exit_code, 0) << model << "\n" << r.out << r.err;
+    EXPECT_NE(r.out.find(std::string("diffuse ") + model + ","), std::string::npos) << r.out;
+    const check::StageResult brdf = *test::readResult(path("r.json")).stage("brdf");
+    EXPECT_EQ(brdf.parameters["model"]["diffuse"], model);
+    EXPECT_TRUE(brdf.row("diffuseBRDF")->pass()) << model;
+  }
+}
+
+TEST_F(BrdfMapCli, AnUnknownDiffuseModelListsTheChoices) {
+  const auto r = runPbrcheck("validate --brdf-map " + kMap + kFast + " --diffuse disney");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lambert, lambert-fresnel-weighted, burley, burley-alpha"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST_F(BrdfMapCli, MutantsApplyToTheUsersFile) {
   std::ofstream(path("mutants.json")) << R"j({"file": "gltf_style.glsl", "mutants": [
       {"id": "visibility-quarter", "description": "0.25 for 0.5", "find": "0.5 / sum",

@@ -229,6 +229,9 @@ TEST_F(BadMapping, BadModelValuesAreNamed) {
               "/model/geometry: unknown value \"cubic\"");
   expectError(mapping(dvf_, R"j(, "model": {"min_roughness": 2})j"),
               "/model/min_roughness: value 2");
+  expectError(mapping(dvf_, R"j(, "model": {"diffuse": "disney"})j"),
+              "/model/diffuse: unknown value \"disney\" (one of lambert, "
+              "lambert-fresnel-weighted, burley, burley-alpha)");
 }
 
 TEST_F(BadMapping, AnExpressionMayUseItsVariablesAndTheShadersNamesOnly) {

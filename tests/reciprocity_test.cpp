@@ -28,7 +28,8 @@ TEST(Reciprocity, BrdfIsSymmetricInLightAndView) {
   const Vec3<double> N{0.0, 0.0, 1.0};
   for (auto g : {GeometryModel::kSmithSchlickDirect, GeometryModel::kSmithSchlickIbl,
                  GeometryModel::kSmithGgxHeightCorrelated})
-    for (auto d : {DiffuseModel::kLambert, DiffuseModel::kLambertFresnelWeighted}) {
+    for (auto d : {DiffuseModel::kLambert, DiffuseModel::kLambertFresnelWeighted,
+                   DiffuseModel::kBurley, DiffuseModel::kBurleyAlpha}) {
       BrdfModel model;
       model.geometry = g;
       model.diffuse = d;

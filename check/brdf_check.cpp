@@ -32,13 +32,17 @@ std::string resolvedText(const BrdfUnderTest& brdf) {
   return gpu::loadShaderSourceText(brdf, options).text;
 }
 
-// One accumulator per row, and last the robustness row's, whose components are the rows.
-std::vector<TermAccumulator> accumulatorsOf(const BrdfTermLayout& layout) {
+// One accumulator per row (an approximated row's measures it against the exact model, without
+// the bias statistic of an equivalence), and last the robustness row's, whose components are the
+// rows.
+std::vector<TermAccumulator> accumulatorsOf(const BrdfTermLayout& layout,
+                                            const ApproximatedRows& approximated) {
   std::vector<TermAccumulator> out;
   std::vector<std::string> rows;
-  for (const BrdfTerm* t : layout.terms) {
-    out.emplace_back(t->name, t->components, true);
-    rows.push_back(t->name);
+  for (size_t t = 0; t < layout.terms.size(); ++t) {
+    const BrdfTerm* term = layout.terms[t];
+    out.emplace_back(term->name, term->components, approximated.of(t) == nullptr);
+    rows.push_back(term->name);
   }
   out.emplace_back(std::string(kRobustnessRow), rows);
   return out;
@@ -57,31 +61,63 @@ void checkRobustness(int64_t i, const glm::vec4* record, const BrdfTermLayout& l
   }
 }
 
+// Row t of one configuration: its GPU values into `gpu` and its reference's into `ref`; false
+// where the row is not compared (a BRDF lobe below the horizon).
+bool evaluateRow(size_t t, const BrdfTermInputs& in, const glm::vec4* record,
+                 const BrdfTermLayout& layout, float* gpu, G* ref) {
+  const BrdfTerm& term = *layout.terms[t];
+  if (term.brdf_domain && !(in.gpu.sv.NoL.value > 0.0)) return false;
+  const size_t n = term.components.size();
+  const glm::vec4* slots = record + layout.first_slot[t];
+  for (size_t k = 0; k < n; ++k) gpu[k] = slots[k / 4][k % 4];
+  term.reference(in, gpu, ref);
+  return true;
+}
+
+void addRow(int64_t i, size_t t, const BrdfTermLayout& layout, const float* gpu, const G* ref,
+            TermAccumulator& acc) {
+  const size_t n = layout.terms[t]->components.size();
+  for (size_t k = 0; k < n; ++k) acc.add(i, static_cast<int>(k), gpu[k], ref[k]);
+}
+
 // Every row of configuration i, each on the GPU's own inputs (its NoH for D_GGX, its f0 for
 // F_Schlick, its scene vectors and incident light for computeDirect), so that a row's error is
-// its own arithmetic; shadePointLight, end to end, starts from the raw sample.
+// its own arithmetic; shadePointLight, end to end, starts from the raw sample. The approximated
+// rows first, against the exact model; then the others around the shader's own values of them
+// (check/approximations.h).
 void compareSample(int64_t i, const BrdfSample& s, const glm::vec4* record,
                    const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                   std::vector<TermAccumulator>& acc) {
+                   const ApproximatedRows& approximated, std::vector<TermAccumulator>& acc) {
   if (singularityOf(s, model) != Singularity::kNone) {
     checkRobustness(i, record, layout, acc.back());
     return;
   }
-  const BrdfTermInputs in = termInputs(s, record, layout, model);
+  BrdfTermInputs in = termInputs(s, record, layout, model);
   const double NoV = std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
   for (auto& a : acc) a.setProfileContext(s.color_roughness.w, NoV);
-  const bool lit = in.gpu.sv.NoL.value > 0.0;
   float gpu[kMaxComponents];
   G ref[kMaxComponents];
-  for (size_t t = 0; t < layout.terms.size(); ++t) {
-    const BrdfTerm& term = *layout.terms[t];
-    if (term.brdf_domain && !lit) continue;
-    const int n = static_cast<int>(term.components.size());
-    const glm::vec4* slots = record + layout.first_slot[t];
-    for (int k = 0; k < n; ++k) gpu[k] = slots[k / 4][k % 4];
-    term.reference(in, gpu, ref);
-    for (int k = 0; k < n; ++k) acc[t].add(i, k, gpu[k], ref[k]);
+  ref::TermDeviations deviations;
+  ref::BrdfModel around = model;
+  if (!approximated.empty()) {
+    around.deviations = &deviations;
+    BrdfTermInputs in_around = in;
+    in_around.model = &around;
+    G ref_around[kMaxComponents];
+    for (size_t t = 0; t < layout.terms.size(); ++t) {
+      if (!approximated.of(t) || !evaluateRow(t, in, record, layout, gpu, ref)) continue;
+      addRow(i, t, layout, gpu, ref, acc[t]);
+      // Its deviation from the model around the approximations before it (a lobe of an
+      // approximated Fresnel that is itself declared an approximation).
+      layout.terms[t]->reference(in_around, gpu, ref_around);
+      approximated.setDeviation(t, gpu, ref_around, deviations);
+    }
+    approximated.finish(in.gpu, deviations);
+    in.model = &around;
   }
+  for (size_t t = 0; t < layout.terms.size(); ++t)
+    if (!approximated.of(t) && evaluateRow(t, in, record, layout, gpu, ref))
+      addRow(i, t, layout, gpu, ref, acc[t]);
 }
 
 std::string fmt(double x) {
@@ -153,8 +189,13 @@ const std::vector<glm::vec4>& BrdfKernel::run(const std::vector<BrdfSample>& sam
   return records_;
 }
 
-BrdfComparer::BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& model)
-    : layout_(layout), model_(model), total_(accumulatorsOf(layout)) {}
+BrdfComparer::BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                           std::vector<Approximation> approximations)
+    : layout_(layout),
+      model_(model),
+      approximations_(std::move(approximations)),
+      approximated_(layout_, approximations_),
+      total_(accumulatorsOf(layout_, approximated_)) {}
 
 void BrdfComparer::add(int64_t first, const std::vector<BrdfSample>& samples,
                        const std::vector<glm::vec4>& records) {
@@ -163,7 +204,7 @@ void BrdfComparer::add(int64_t first, const std::vector<BrdfSample>& samples,
                     [&](int64_t k, std::vector<TermAccumulator>& acc) {
                       const auto u = static_cast<size_t>(k);
                       compareSample(first + k, samples[u], &records[u * stride], layout_, model_,
-                                    acc);
+                                    approximated_, acc);
                     });
 }
 
@@ -173,21 +214,29 @@ std::vector<TermStats> BrdfComparer::finish() const {
   return out;
 }
 
-std::vector<Row> checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
-                           int64_t batch, util::Progress& progress, bool strict) {
-  BrdfComparer comparer(kernel.layout(), model);
+BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
+                    const BrdfCheckOptions& options, util::Progress& progress) {
+  BrdfComparer comparer(kernel.layout(), model, options.approximations);
   std::vector<BrdfSample> samples;
-  for (int64_t first = 0; first < sweep.count; first += batch) {
-    const int64_t n = std::min(batch, sweep.count - first);
+  for (int64_t first = 0; first < sweep.count; first += options.batch) {
+    const int64_t n = std::min(options.batch, sweep.count - first);
     generateSamples(sweep, first, n, samples);
     comparer.add(first, samples, kernel.run(samples));
     progress.advance(n);
   }
-  std::vector<Row> rows;
-  for (auto& stats : comparer.finish()) {
+  const ApproximatedRows approximated(kernel.layout(), options.approximations);
+  BrdfCheck out;
+  std::vector<TermStats> all = comparer.finish();
+  for (size_t t = 0; t < all.size(); ++t) {
+    TermStats& stats = all[t];
+    if (const Approximation* a = approximated.of(t)) {
+      out.approximations.push_back(approximationMeasurement(*a, stats));
+      continue;
+    }
     Row row{"", std::move(stats), "", ""};
     row.robustness = row.name() == kRobustnessRow;
-    row.enforced = strict;
+    // A robustness row is a warning unless --strict; every other row is a check.
+    row.enforced = !row.robustness || options.strict;
     const WorstValue& w = row.stats.worst;
     if (w.sample >= 0) {
       const BrdfSample s = generateSample(sweep, w.sample);
@@ -197,9 +246,17 @@ std::vector<Row> checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref
       if (row.robustness)
         row.inputs += "; model undefined: " + std::string(describe(singularityOf(s, model)));
     }
-    rows.push_back(std::move(row));
+    out.rows.push_back(std::move(row));
   }
-  return rows;
+  return out;
+}
+
+std::vector<Row> checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
+                           int64_t batch, util::Progress& progress, bool strict) {
+  BrdfCheckOptions options;
+  options.batch = batch;
+  options.strict = strict;
+  return checkBrdf(kernel, sweep, model, options, progress).rows;
 }
 
 std::string describeSample(const BrdfSample& s) {

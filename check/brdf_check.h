@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "check/approximations.h"
 #include "check/brdf_terms.h"
 #include "check/stage.h"
 #include "check/sweep.h"
@@ -49,7 +50,10 @@ class BrdfKernel {
 // multi-threaded; statistics merge in sample order, so they do not depend on the thread count.
 class BrdfComparer {
  public:
-  BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& model);
+  BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& model,
+               std::vector<Approximation> approximations = {});
+  BrdfComparer(const BrdfComparer&) = delete;  // approximated_ points into approximations_
+  BrdfComparer& operator=(const BrdfComparer&) = delete;
   void add(int64_t first_index, const std::vector<BrdfSample>& samples,
            const std::vector<glm::vec4>& records);
   std::vector<TermStats> finish() const;
@@ -57,8 +61,27 @@ class BrdfComparer {
  private:
   BrdfTermLayout layout_;
   ref::BrdfModel model_;
+  std::vector<Approximation> approximations_;
+  ApproximatedRows approximated_;  // points into approximations_
   std::vector<TermAccumulator> total_;
 };
+
+struct BrdfCheckOptions {
+  int64_t batch = 1 << 18;                    // samples per dispatch
+  bool strict = false;                        // robustness findings are checks, not warnings
+  std::vector<Approximation> approximations;  // the mapping's (check/approximations.h)
+};
+
+// The equivalence rows, and the accuracy measurements of the approximated terms.
+struct BrdfCheck {
+  std::vector<Row> rows;
+  std::vector<Measurement> approximations;
+};
+
+// The whole check with approximated terms: their rows become measurements against the exact
+// model, and every other row is evaluated around the shader's own values of them.
+BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
+                    const BrdfCheckOptions& options, util::Progress& progress);
 
 // The whole check: the sweep in batches of `batch` samples through the kernel and the reference,
 // one row per term, each with the place and inputs of its worst value, and last the robustness

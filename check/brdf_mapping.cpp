@@ -182,6 +182,29 @@ void parseFunctions(const JsonReader& r, const std::set<std::string>& names, Brd
       m.functions[entry.key] = expressionAt(*e, entry.variables, names, m.shader.string());
 }
 
+// "approximations": {"F": {"max_error": 4e-3, "about": "..."}, ...}, each term mapped (or the
+// shipped form's), with exactly one of max_error and max_relative_error.
+std::vector<Approximation> parseApproximations(const JsonReader& r) {
+  r.requireObject({"D", "G", "V", "F", "specular", "diffuse", "attenuation"});
+  std::vector<Approximation> out;
+  for (const auto& term : approximableTerms()) {
+    const auto e = r.optional(term.c_str());
+    if (!e) continue;
+    e->requireObject({"max_error", "max_relative_error", "about"});
+    if (e->has("max_error") == e->has("max_relative_error"))
+      e->fail(
+          "give one of \"max_error\" (|shader - model|) and \"max_relative_error\" "
+          "(|shader - model| / |model|)");
+    Approximation a;
+    a.term = term;
+    a.relative = e->has("max_relative_error");
+    a.threshold = (*e)[a.relative ? "max_relative_error" : "max_error"].number(0.0, 1e30);
+    if (const auto about = e->optional("about")) a.about = about->string();
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
 // The shader named by "shader", relative to the mapping's folder, and the names it uses (its
 // includes resolved as the kernel resolves them).
 std::set<std::string> readShader(const JsonReader& r, BrdfMapping& m) {
@@ -244,10 +267,11 @@ BrdfMapping parseBrdfMapping(const std::string& text, const std::filesystem::pat
   m.file = file;
   m.json = parseJson(text, file.string());
   const JsonReader r(m.json, file.string());
-  r.requireObject({"shader", "model", "functions"});
+  r.requireObject({"shader", "model", "functions", "approximations"});
   const std::set<std::string> names = readShader(r["shader"], m);
   if (const auto model = r.optional("model")) m.model = parseModel(*model);
   parseFunctions(r["functions"], names, m);
+  if (const auto a = r.optional("approximations")) m.approximations = parseApproximations(*a);
   return m;
 }
 
@@ -281,7 +305,8 @@ nlohmann::json toJson(const BrdfMapping& m) {
   return {{"file", m.file.string()},
           {"shader", m.shader.string()},
           {"model", m.json.value("model", nlohmann::json::object())},
-          {"functions", m.json.at("functions")}};
+          {"functions", m.json.at("functions")},
+          {"approximations", toJson(m.approximations)}};
 }
 
 }  // namespace pbrcheck::check

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "check/approximations.h"
 #include "check/brdf_check.h"
 #include "reference/brdf_model.h"
 
@@ -47,6 +48,9 @@ struct BrdfMapping {
   // The optional rows' prototypes that the user's file defines in the contract's own form (as
   // the term table finds them): the glue forwards each to the renamed function.
   std::vector<std::string> contract_overloads;
+  // "approximations": terms the shader computes with a known approximation of the model, each
+  // measured against it with its threshold instead of checked for equivalence.
+  std::vector<Approximation> approximations;
   nlohmann::json json;  // the mapping as read, recorded in the result
 };
 

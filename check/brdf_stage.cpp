@@ -28,7 +28,8 @@ nlohmann::json toleranceJson() {
 }
 
 MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const SweepSpec& sweep,
-                        const ref::BrdfModel& model) {
+                        const ref::BrdfModel& model,
+                        const std::vector<Approximation>& approximations) {
   const BrdfUnderTest mutated = applyMutant(base, mutant);
   std::optional<BrdfKernel> kernel;
   try {
@@ -36,7 +37,10 @@ MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const S
   } catch (const gpu::ShaderError& e) {
     return uncompiledMutant(mutant, e.what());
   }
-  return mutantOutcome(mutant, checkBrdf(*kernel, sweep, model));
+  BrdfCheckOptions options;
+  options.approximations = approximations;
+  const BrdfCheck check = checkBrdf(*kernel, sweep, model, options, util::silentProgress());
+  return mutantOutcome(mutant, check.rows, check.approximations);
 }
 
 StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
@@ -49,17 +53,24 @@ StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
                   {"sweep", nlohmann::json::parse(toJson(o.sweep))},
                   {"model", toJson(o.model)},
                   {"strict", o.strict},
+                  {"approximations", toJson(o.approximations)},
                   {"tolerance", toleranceJson()}};
   {
     BrdfKernel kernel(o.brdf);
     progress.start("BRDF sweep", o.sweep.count);
-    r.rows = checkBrdf(kernel, o.sweep, o.model, 1 << 18, progress, o.strict);
+    BrdfCheckOptions options;
+    options.strict = o.strict;
+    options.approximations = o.approximations;
+    BrdfCheck check = checkBrdf(kernel, o.sweep, o.model, options, progress);
+    r.rows = std::move(check.rows);
+    r.measurements = std::move(check.approximations);
     progress.finish();
   }
   r.timing.phases.push_back({"sweep", clock.seconds()});
   if (o.mutants)
-    runMutants(r, o.mutants->mutants, "BRDF mutants", "mutants", progress,
-               [&](const Mutant& m) { return runMutant(o.brdf, m, o.sweep, o.model); });
+    runMutants(r, o.mutants->mutants, "BRDF mutants", "mutants", progress, [&](const Mutant& m) {
+      return runMutant(o.brdf, m, o.sweep, o.model, o.approximations);
+    });
   r.timing.seconds = clock.seconds();
   return r;
 }

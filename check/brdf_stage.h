@@ -22,6 +22,7 @@ struct BrdfStageOptions {
   ref::BrdfModel model;
   std::optional<MutantSet> mutants;
   bool strict = false;  // robustness findings fail the stage (validate --strict)
+  std::vector<Approximation> approximations;  // a mapping's (check/approximations.h)
 };
 
 // id "brdf".
@@ -29,9 +30,10 @@ StageResult runBrdfStage(const BrdfStageOptions& options, util::Progress& progre
 
 std::filesystem::path shippedMutantsFile();  // brdf/mutants.json
 
-// One mutant of `base` over the sweep: caught when any row fails.
+// One mutant of `base` over the sweep: caught when any row or measurement fails.
 MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const SweepSpec& sweep,
-                        const ref::BrdfModel& model);
+                        const ref::BrdfModel& model,
+                        const std::vector<Approximation>& approximations = {});
 
 // The reference model and the tolerance rule, as a stage's parameters record them.
 nlohmann::json toJson(const ref::BrdfModel& model);

@@ -134,7 +134,8 @@ int StageResult::mutantsCaught() const {
       std::count_if(mutants.begin(), mutants.end(), [](const auto& m) { return m.caught; }));
 }
 
-MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows) {
+MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows,
+                            const std::vector<Measurement>& measurements) {
   MutantOutcome out;
   out.mutant = mutant;
   for (const auto& r : rows) {
@@ -145,6 +146,8 @@ MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows) 
     out.max_bound_ratio = std::max(out.max_bound_ratio, r.stats.max_bound_ratio);
     if (r.stats.bias.checked) out.max_bias_ratio = std::max(out.max_bias_ratio, r.stats.bias.ratio);
   }
+  for (const auto& m : measurements)
+    if (!m.pass()) out.caught_by.push_back(m.name.substr(0, m.name.find(':')));
   out.caught = !out.caught_by.empty();
   return out;
 }

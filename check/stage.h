@@ -135,8 +135,9 @@ bool allPass(const std::vector<Row>& rows);
 const Row* findRow(const std::vector<Row>& rows, std::string_view name,
                    std::string_view group = {});
 
-// A mutant's outcome from the rows a stage computed with it in place.
-MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows);
+// A mutant's outcome from the rows (and measurements) a stage computed with it in place.
+MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows,
+                            const std::vector<Measurement>& measurements = {});
 // A mutant that does not compile: the validator cannot have caught it.
 MutantOutcome uncompiledMutant(const Mutant& mutant, const std::string& log);
 

@@ -33,10 +33,9 @@ bool sameNonFinite(double gpu, double ref) {
   return gpu == ref;  // same-signed infinity
 }
 
-void keepWorse(WorstValue& mine, const WorstValue& other, bool by_ratio) {
-  const double a = by_ratio ? mine.ratio : mine.relative;
-  const double b = by_ratio ? other.ratio : other.relative;
-  if (mine.sample < 0 || b > a) mine = other;
+// The worse of two values by one measure of their error (&WorstValue::ratio, ::relative, ...).
+void keepWorse(WorstValue& mine, const WorstValue& other, double WorstValue::*error) {
+  if (mine.sample < 0 || other.*error > mine.*error) mine = other;
 }
 
 int profileBin(double x) {
@@ -111,11 +110,13 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
     const bool agree = !std::isfinite(r.value) && sameNonFinite(gpu, r.value);
     w.ratio = agree ? 0.0 : INFINITY;
     w.relative = agree ? 0.0 : INFINITY;
+    w.absolute = agree ? 0.0 : INFINITY;
   } else {
     const double err = std::abs(gpu - r.value);
     const double allowed = kBoundSafetyFactor * r.bound + ref::kFltMin;
     w.ratio = err / allowed;
     w.relative = err / std::max(std::abs(r.value), kRelativeErrorFloor);
+    w.absolute = err;
     s_.max_absolute = std::max(s_.max_absolute, err);
     addToBias(gpu, r);
     if (std::abs(r.value) >= kRelativeErrorFloor && std::abs(r.value) < 3.4e38)
@@ -133,8 +134,9 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
     bin = position < 0.0 ? 1 : static_cast<size_t>(std::min(last, 1.0 + position));
   }
   ++histogram_[bin];
-  keepWorse(s_.worst, w, true);
-  keepWorse(s_.worst_relative, w, false);
+  keepWorse(s_.worst, w, &WorstValue::ratio);
+  keepWorse(s_.worst_relative, w, &WorstValue::relative);
+  keepWorse(s_.worst_absolute, w, &WorstValue::absolute);
   addToProfile(s_.by_roughness, roughness_bin_, w.ratio, w.relative);
   addToProfile(s_.by_NoV, NoV_bin_, w.ratio, w.relative);
   return w.ratio;
@@ -153,8 +155,11 @@ void TermAccumulator::merge(const TermAccumulator& o) {
   s_.unbounded += o.s_.unbounded;
   s_.failures += o.s_.failures;
   s_.max_bound_ratio = std::max(s_.max_bound_ratio, o.s_.max_bound_ratio);
-  if (o.s_.worst.sample >= 0) keepWorse(s_.worst, o.s_.worst, true);
-  if (o.s_.worst_relative.sample >= 0) keepWorse(s_.worst_relative, o.s_.worst_relative, false);
+  if (o.s_.worst.sample >= 0) keepWorse(s_.worst, o.s_.worst, &WorstValue::ratio);
+  if (o.s_.worst_relative.sample >= 0)
+    keepWorse(s_.worst_relative, o.s_.worst_relative, &WorstValue::relative);
+  if (o.s_.worst_absolute.sample >= 0)
+    keepWorse(s_.worst_absolute, o.s_.worst_absolute, &WorstValue::absolute);
   for (size_t b = 0; b < histogram_.size(); ++b) histogram_[b] += o.histogram_[b];
   bias_values_ += o.bias_values_;
   sum_w_ += o.sum_w_;

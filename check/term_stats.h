@@ -30,6 +30,7 @@ struct WorstValue {
   double gpu = 0.0, ref = 0.0, bound = 0.0;
   double ratio = 0.0;  // |gpu - ref| / allowed
   double relative = 0.0;
+  double absolute = 0.0;  // |gpu - ref|, inf where only one of them is finite
 };
 
 // The largest error over the tolerance and the largest relative error in equal bins of one
@@ -79,6 +80,7 @@ struct TermStats {
   double max_bound_ratio = 0.0;  // largest |gpu - ref| / allowed: below 1 passes
   WorstValue worst;              // largest bound ratio
   WorstValue worst_relative;     // largest relative error
+  WorstValue worst_absolute;     // largest absolute error
   ErrorProfile by_roughness, by_NoV;
   BiasStats bias;
 

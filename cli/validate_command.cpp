@@ -94,7 +94,10 @@ check::ValidateOptions stageOptions(const ValidateOptions& o) {
   if (o.count) v.brdf.sweep.count = *o.count;
   if (o.long_run && !o.count) v.brdf.sweep.count = 10'000'000;
   v.brdf.strict = o.strict;
-  if (!o.brdf_map_file.empty()) v.brdf_map = check::loadBrdfMapping(o.brdf_map_file);
+  if (!o.brdf_map_file.empty()) {
+    v.brdf_map = check::loadBrdfMapping(o.brdf_map_file);
+    v.brdf.approximations = v.brdf_map->approximations;
+  }
   // Explicit CLI model options override the mapping's "model".
   v.brdf.model =
       modelFrom(o, v.brdf_map ? check::withMappedModel({}, v.brdf_map->model) : ref::BrdfModel{});

@@ -3,6 +3,7 @@
 // is checked against the model it names (pbrcheck validate --geometry ..., --diffuse ...).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,6 +54,15 @@ enum class GrazingReflectance {
   kUnreal,    // f90 = saturate(50 f0.g) (Unreal's F_Schlick)
 };
 
+// How far a shader's approximated terms lie from the model at one configuration: the GPU's value
+// of each minus the model's, on the GPU's own inputs (check/approximations.h). The reference adds
+// them where it evaluates those terms, so that the terms built on an approximation (the lobes on
+// an approximate Fresnel) are checked exactly around the shader's own values of it.
+struct TermDeviations {
+  std::array<double, 3> F{}, specular{}, diffuse{};
+  double D = 0.0, G = 0.0, V = 0.0, attenuation = 0.0;
+};
+
 struct BrdfModel {
   GeometryModel geometry = GeometryModel::kSmithSchlickDirect;
   DiffuseModel diffuse = DiffuseModel::kLambert;
@@ -71,6 +81,8 @@ struct BrdfModel {
   // NoX = k = 0) are clamped to at least this, which turns 0/0 into 0.
   double min_denominator = 1e-20;
   double dielectric_f0 = 0.04;
+  // The shader's approximated terms at the configuration being checked; none where null.
+  const TermDeviations* deviations = nullptr;
 };
 
 std::string_view name(GeometryModel g);

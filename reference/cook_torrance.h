@@ -5,6 +5,7 @@
 #include "reference/brdf_model.h"
 #include "reference/burley.h"
 #include "reference/constants.h"
+#include "reference/deviations.h"
 #include "reference/fresnel.h"
 #include "reference/ggx.h"
 #include "reference/glsl_math.h"
@@ -23,11 +24,13 @@ Vec3<T> specularBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const Br
   const Vec3<T> f0 = computeF0(mat, model);
   const T D = D_GGX(sv.NoH, mat.roughness, model);
   const Vec3<T> F = F_Model(sv.LoH, f0, model);
-  return anyForm([&] { return F * (D * V_Smith(sv.NoV, sv.NoL, mat.roughness, model)); },
-                 [&] {
-                   const T G = G_Smith(sv.NoV, sv.NoL, mat.roughness, model);
-                   return F * (D * G) / max(T(4.0) * sv.NoL * sv.NoV, T(model.min_denominator));
-                 });
+  const Vec3<T> fs =
+      anyForm([&] { return F * (D * V_Smith(sv.NoV, sv.NoL, mat.roughness, model)); },
+              [&] {
+                const T G = G_Smith(sv.NoV, sv.NoL, mat.roughness, model);
+                return F * (D * G) / max(T(4.0) * sv.NoL * sv.NoV, T(model.min_denominator));
+              });
+  return deviated(fs, model, &TermDeviations::specular);
 }
 
 // f_d = diffuse_color / pi (Lambert), optionally weighted by (1 - F) (BrdfModel::diffuse); the
@@ -36,10 +39,12 @@ Vec3<T> specularBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const Br
 template <class T>
 Vec3<T> diffuseBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
   Vec3<T> kd = computeDiffuseColor(mat);
-  if (isBurley(model.diffuse)) return burleyDiffuse(sv, kd, mat.roughness, model);
+  if (isBurley(model.diffuse))
+    return deviated(burleyDiffuse(sv, kd, mat.roughness, model), model, &TermDeviations::diffuse);
   if (model.diffuse == DiffuseModel::kLambertFresnelWeighted)
     kd = kd * (splat(T(1.0)) - F_Model(sv.LoH, computeF0(mat, model), model));
-  return anyForm([&] { return kd / T(kPi); }, [&] { return kd * T(kInvPi); });
+  const Vec3<T> fd = anyForm([&] { return kd / T(kPi); }, [&] { return kd * T(kInvPi); });
+  return deviated(fd, model, &TermDeviations::diffuse);
 }
 
 // Reflected radiance L_o = (f_d + f_s) E_l NoL for incident light E_l (the light's colour times

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "reference/brdf_model.h"
+#include "reference/deviations.h"
 #include "reference/forms.h"
 #include "reference/glsl_math.h"
 
@@ -57,8 +58,10 @@ T grazingReflectance(const Vec3<T>& f0, GrazingReflectance g) {
 // The model's Fresnel term: Schlick with f90 = 1, or with the f90 the model derives from f0.
 template <class T>
 Vec3<T> F_Model(T LoH, const Vec3<T>& f0, const BrdfModel& model) {
-  if (model.f90 == GrazingReflectance::kOne) return F_Schlick(LoH, f0);
-  return F_Schlick(LoH, f0, grazingReflectance(f0, model.f90));
+  const Vec3<T> F = model.f90 == GrazingReflectance::kOne
+                        ? F_Schlick(LoH, f0)
+                        : F_Schlick(LoH, f0, grazingReflectance(f0, model.f90));
+  return deviated(F, model, &TermDeviations::F);
 }
 
 }  // namespace pbrcheck::ref

@@ -3,6 +3,7 @@
 
 #include "reference/brdf_model.h"
 #include "reference/constants.h"
+#include "reference/deviations.h"
 #include "reference/forms.h"
 #include "reference/glsl_math.h"
 
@@ -23,7 +24,7 @@ T D_GGX(T NoH, T roughness, const BrdfModel& model) {
   const T r = max(roughness, T(model.min_roughness));
   const T alpha = r * r;
   const T a2 = alpha * alpha;
-  return anyForm(
+  const T D = anyForm(
       [&] {
         const T d = NoH * NoH * (a2 - T(1.0)) + T(1.0);
         return a2 / (T(kPi) * d * d);
@@ -41,6 +42,7 @@ T D_GGX(T NoH, T roughness, const BrdfModel& model) {
         const T k = alpha / (T(1.0) - NoH * NoH + a * a);
         return k * k * T(kInvPi);
       });
+  return deviated(D, model, &TermDeviations::D);
 }
 
 }  // namespace pbrcheck::ref

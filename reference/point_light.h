@@ -4,6 +4,7 @@
 
 #include "reference/brdf_model.h"
 #include "reference/cook_torrance.h"
+#include "reference/deviations.h"
 #include "reference/glsl_math.h"
 #include "reference/material.h"
 #include "reference/scene_vectors.h"
@@ -29,7 +30,8 @@ struct PointLight {
 // with 1 / d^2.
 template <class T>
 T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
-  if (model.falloff == LightFalloff::kDirectional) return T(1.0);
+  if (model.falloff == LightFalloff::kDirectional)
+    return deviated(T(1.0), model, &TermDeviations::attenuation);
   const auto form = [&](bool pows, bool reciprocal) {
     const T d2 =
         max(pows ? pow(distance, T(2.0)) : distance * distance, T(model.light_distance_floor));
@@ -41,8 +43,9 @@ T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
     if (model.falloff == LightFalloff::kKhrRange) return over(window);
     return over(window * window);
   };
-  return anyForm([&] { return form(false, false); }, [&] { return form(true, false); },
-                 [&] { return form(false, true); }, [&] { return form(true, true); });
+  const T A = anyForm([&] { return form(false, false); }, [&] { return form(true, false); },
+                      [&] { return form(false, true); }, [&] { return form(true, true); });
+  return deviated(A, model, &TermDeviations::attenuation);
 }
 
 // Radiance reflected towards V by the surface at P with normal N, lit by one point light.

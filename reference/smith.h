@@ -7,6 +7,7 @@
 #pragma once
 
 #include "reference/brdf_model.h"
+#include "reference/deviations.h"
 #include "reference/forms.h"
 #include "reference/glsl_math.h"
 
@@ -96,18 +97,20 @@ T V_SmithSchlick(T NoV, T NoL, T k, const BrdfModel& model) {
 template <class T>
 T G_Smith(T NoV, T NoL, T roughness, const BrdfModel& model) {
   const T r = max(roughness, T(model.min_roughness));
-  if (model.geometry == GeometryModel::kSmithGgxHeightCorrelated)
-    return G_SmithGgxCorrelated(NoV, NoL, r, model);
-  return G_SmithSchlick(NoV, NoL, schlickK(r, model.geometry), model);
+  const T G = model.geometry == GeometryModel::kSmithGgxHeightCorrelated
+                  ? G_SmithGgxCorrelated(NoV, NoL, r, model)
+                  : G_SmithSchlick(NoV, NoL, schlickK(r, model.geometry), model);
+  return deviated(G, model, &TermDeviations::G);
 }
 
 // The visibility V = G / (4 NoL NoV) of the same model, in its cancelled form.
 template <class T>
 T V_Smith(T NoV, T NoL, T roughness, const BrdfModel& model) {
   const T r = max(roughness, T(model.min_roughness));
-  if (model.geometry == GeometryModel::kSmithGgxHeightCorrelated)
-    return V_SmithGgxCorrelated(NoV, NoL, r, model);
-  return V_SmithSchlick(NoV, NoL, schlickK(r, model.geometry), model);
+  const T V = model.geometry == GeometryModel::kSmithGgxHeightCorrelated
+                  ? V_SmithGgxCorrelated(NoV, NoL, r, model)
+                  : V_SmithSchlick(NoV, NoL, schlickK(r, model.geometry), model);
+  return deviated(V, model, &TermDeviations::V);
 }
 
 }  // namespace pbrcheck::ref

@@ -56,7 +56,9 @@ void rowTable(Page& page, const Runs& runs, const std::vector<const check::Stage
       cells.push_back({format(st.max_bound_ratio), ""});
       cells.push_back(
           {st.bias.checked ? format(st.bias.ratio) : "-", st.bias.pass() ? "" : "fail"});
-      cells.push_back({r->pass() ? "pass" : "FAIL", r->pass() ? "pass" : "fail"});
+      cells.push_back(
+          r->warning() ? HtmlTable::Cell{"warn", "fail"}
+                       : HtmlTable::Cell{r->pass() ? "pass" : "FAIL", r->pass() ? "pass" : "fail"});
       ratio.push_back(st.max_bound_ratio);
       where = r->where;
     }
@@ -109,6 +111,46 @@ void profilePlots(Page& page, const Runs& runs,
   }
 }
 
+// The model a stage's rows were checked against, as its parameters record it (the BRDF stage's
+// "model"), one line per run.
+void modelLines(Page& page, const Runs& runs,
+                const std::vector<const check::StageResult*>& stages) {
+  for (size_t k = 0; k < stages.size(); ++k) {
+    if (!stages[k] || !stages[k]->parameters.contains("model")) continue;
+    std::string line = "Reference model" + runs.suffix(k) + ":";
+    for (const auto& [key, value] : stages[k]->parameters["model"].items())
+      line += " " + key + " " + (value.is_string() ? value.get<std::string>() : value.dump()) + ";";
+    const auto& approximations = stages[k]->parameters.value("approximations", nlohmann::json());
+    if (approximations.is_object() && !approximations.empty()) {
+      line += " approximations declared:";
+      for (const auto& [term, a] : approximations.items()) line += " " + term;
+    }
+    page.para(line, "note");
+  }
+}
+
+// The robustness row's meaning, and the approximations of a mapping as accuracy measurements.
+void brdfNotes(Page& page, const Runs& runs, const std::vector<const check::StageResult*>& stages) {
+  for (const auto* s : stages)
+    if (s && s->row("robustness")) {
+      page.para(
+          "robustness: NaN or Inf values of any row where the model is undefined or singular (V = "
+          "-L, a mirror's delta, both directions on the horizon, a light at the point); such "
+          "configurations are left out of the other rows. A finding is a warning ('warn') unless "
+          "validate --strict made it a check (docs/TOLERANCES.md, Robustness).",
+          "note");
+      break;
+    }
+  if (!hasMeasurements(runs, "brdf")) return;
+  page.heading("BRDF: approximations declared in the mapping");
+  page.para(
+      "Each term the mapping declares an approximation of the model is measured against the exact "
+      "model (its largest error, where it occurs) with the user's threshold: an accuracy check, "
+      "not an equivalence row. Every other row above is checked exactly around the shader's own "
+      "values of the approximated terms (docs/BRING_YOUR_OWN_SHADER.md, Approximations).");
+  accuracyTable(page, runs, "brdf");
+}
+
 }  // namespace
 
 void equivalenceSection(Page& page, const Runs& runs) {
@@ -127,8 +169,10 @@ void equivalenceSection(Page& page, const Runs& runs) {
     for (const auto& set : runs.sets) stages.push_back(findStage(set, id).stage);
     for (const auto& group : groupsOf(stages)) {
       page.heading(title + (group.empty() ? "" : ": " + group));
+      if (id == "brdf" && group.empty()) modelLines(page, runs, stages);
       rowTable(page, runs, stages, group);
     }
+    if (id == "brdf") brdfNotes(page, runs, stages);
     profilePlots(page, runs, stages, id);
   }
   page.endSection();

@@ -68,9 +68,11 @@ void prefilteredLevels(Page& page, const Runs& runs) {
   }
 }
 
-void accuracyTable(Page& page, const Runs& runs) {
+}  // namespace
+
+void accuracyTable(Page& page, const Runs& runs, const std::string& stage_id) {
   std::vector<const check::StageResult*> stages;
-  for (const auto& set : runs.sets) stages.push_back(findStage(set, "ibl").stage);
+  for (const auto& set : runs.sets) stages.push_back(findStage(set, stage_id).stage);
   std::vector<std::pair<std::string, std::string>> keys;  // group, name
   for (const auto* s : stages)
     if (s)
@@ -78,11 +80,6 @@ void accuracyTable(Page& page, const Runs& runs) {
         if (std::find(keys.begin(), keys.end(), std::pair(m.group, m.name)) == keys.end())
           keys.push_back({m.group, m.name});
   if (keys.empty()) return;
-  page.heading("Accuracy against ground truth");
-  page.para(
-      "Measurements of the real-time approximations against converged integrals, each with its "
-      "regression threshold (ibl/accuracy_thresholds.json) where it is a check: not equivalence "
-      "checks. Figures without a threshold are shown for reading.");
   HtmlTable t;
   t.head = {"measurement", "of"};
   for (size_t k = 0; k < stages.size(); ++k) t.head.push_back(runs.label("value", k));
@@ -115,6 +112,8 @@ void accuracyTable(Page& page, const Runs& runs) {
   }
   page.table(t);
 }
+
+namespace {
 
 // The split sum as a heat map over (NoV, roughness) per environment: the signed relative error of
 // largest magnitude over the normals measured, per cell.
@@ -255,7 +254,14 @@ void iblSection(Page& page, const Runs& runs) {
   page.section("ibl", "Image-based lighting");
   dfgTables(page, runs);
   prefilteredLevels(page, runs);
-  accuracyTable(page, runs);
+  if (hasMeasurements(runs, "ibl")) {
+    page.heading("Accuracy against ground truth");
+    page.para(
+        "Measurements of the real-time approximations against converged integrals, each with its "
+        "regression threshold (ibl/accuracy_thresholds.json) where it is a check: not equivalence "
+        "checks. Figures without a threshold are shown for reading.");
+    accuracyTable(page, runs, "ibl");
+  }
   splitSumMaps(page, runs);
   bakes(page, runs);
   furnace(page, runs);

@@ -31,6 +31,12 @@ std::vector<StageId> stageIds(const Runs& runs, bool (*has)(const check::StageRe
   return ids;
 }
 
+bool hasMeasurements(const Runs& runs, const std::string& stage_id) {
+  for (const auto& set : runs.sets)
+    if (const auto* s = findStage(set, stage_id).stage; s && !s->measurements.empty()) return true;
+  return false;
+}
+
 Image toneMapped(Image im) {
   for (float& v : im.pixels) {
     const double x = std::max(0.0f, v) / (1.0 + std::max(0.0f, v));

@@ -37,6 +37,10 @@ struct SummaryCounts {
 
 SummaryCounts summarySection(Page& page, const Runs& runs);
 void equivalenceSection(Page& page, const Runs& runs);
+// The measurements of stage `stage_id` in every run, side by side, with their thresholds; and
+// whether any run's stage has one.
+void accuracyTable(Page& page, const Runs& runs, const std::string& stage_id);
+bool hasMeasurements(const Runs& runs, const std::string& stage_id);
 void iblSection(Page& page, const Runs& runs);
 void mutantsSection(Page& page, const Runs& runs);
 void framesSection(Page& page, const Runs& runs);

@@ -97,8 +97,8 @@ void printWorst(std::ostream& out, const check::StageResult& s) {
 
 void printMeasurements(std::ostream& out, const check::StageResult& s) {
   if (s.measurements.empty()) return;
-  out << "Accuracy against ground truth (a measurement and its threshold, "
-         "ibl/accuracy_thresholds.json; without one, a figure):\n";
+  out << "Accuracy against ground truth (a measurement and its threshold: "
+         "ibl/accuracy_thresholds.json, a mapping's approximations; without one, a figure):\n";
   std::string group = "\x01";
   char line[512];
   for (const auto& m : s.measurements) {

@@ -12,6 +12,7 @@ pbrcheck_test(ggx_test ggx_test.cpp)
 pbrcheck_test(smith_test smith_test.cpp)
 pbrcheck_test(fresnel_test fresnel_test.cpp)
 pbrcheck_test(diffuse_test diffuse_test.cpp)
+pbrcheck_test(deviations_test deviations_test.cpp)
 pbrcheck_test(reciprocity_test reciprocity_test.cpp)
 pbrcheck_test(white_furnace_test white_furnace_test.cpp)
 pbrcheck_test(glsl_float_test glsl_float_test.cpp)
@@ -97,7 +98,7 @@ add_dependencies(watchdog_test pbrcheck)
 
 # The unit tests: no GPU, no EGL context, no pbrcheck binary (ctest -L unit; what CI runs under
 # AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
-set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test reciprocity_test
+set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test
     white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test chi2_test
     scene_test mesh_test textures_test bench_compare_test dfg_test cubemap_test irradiance_test
     environment_test image_io_test progress_test stage_test result_json_test brdf_terms_test

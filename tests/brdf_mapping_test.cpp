@@ -173,6 +173,25 @@ TEST(BrdfMapping, TheMappingsModelSetsOnlyTheFieldsItNames) {
   EXPECT_EQ(j["model"]["light"], "khr-range");
 }
 
+TEST(BrdfMapping, ApproximationsAreReadWithTheirMeasureAndRecordedInTheResult) {
+  const std::string text = R"j({"shader": ")j" + (kData / "gltf_style.glsl").string() +
+                           R"j(", "functions": {"D": "D_GGX(NoH, alpha)", )j"
+                           R"j("V": "V_GGX(NoL, NoV, alpha)", "F": "F_Schlick(f0, vec3(f90), VoH)"},
+      "approximations": {"F": {"max_error": 0.004, "about": "exp2 fit"},
+                         "V": {"max_relative_error": 0.3}}})j";
+  const BrdfMapping m = parseBrdfMapping(text, "map.json");
+  ASSERT_EQ(m.approximations.size(), 2u);
+  // In the order of approximableTerms(), whatever the file's order.
+  EXPECT_EQ(m.approximations[0].term, "F");
+  EXPECT_FALSE(m.approximations[0].relative);
+  EXPECT_EQ(m.approximations[0].threshold, 0.004);
+  EXPECT_EQ(m.approximations[0].about, "exp2 fit");
+  EXPECT_EQ(m.approximations[1].term, "V");
+  EXPECT_TRUE(m.approximations[1].relative);
+  EXPECT_EQ(rowsOf(m.approximations[1]), (std::vector<std::string>{"V_Smith", "G_Smith"}));
+  EXPECT_EQ(toJson(m)["approximations"]["V"]["max_relative_error"], 0.3);
+}
+
 // Every bad mapping: an InputError whose message starts with the mapping file and says `what`.
 class BadMapping : public test::TempDirTest {
  protected:
@@ -232,6 +251,18 @@ TEST_F(BadMapping, BadModelValuesAreNamed) {
   expectError(mapping(dvf_, R"j(, "model": {"diffuse": "disney"})j"),
               "/model/diffuse: unknown value \"disney\" (one of lambert, "
               "lambert-fresnel-weighted, burley, burley-alpha)");
+}
+
+TEST_F(BadMapping, BadApproximationsAreNamed) {
+  expectError(mapping(dvf_, R"j(, "approximations": {"H": {"max_error": 1}})j"),
+              "/approximations/H: unknown key");
+  expectError(mapping(dvf_, R"j(, "approximations": {"F": {"max_error": 1, )j"
+                            R"j("max_relative_error": 1}})j"),
+              "/approximations/F: give one of \"max_error\"");
+  expectError(mapping(dvf_, R"j(, "approximations": {"F": {"about": "x"}})j"),
+              "/approximations/F: give one of");
+  expectError(mapping(dvf_, R"j(, "approximations": {"F": {"max_error": -1}})j"),
+              "/approximations/F/max_error: value -1");
 }
 
 TEST_F(BadMapping, AnExpressionMayUseItsVariablesAndTheShadersNamesOnly) {

@@ -3,11 +3,15 @@
 // each validated unchanged through its mapping file. Properties: a file passes the model it
 // claims, every row including its bias, over 10^6 configurations in two seeds (no false alarm
 // from an evaluation order of its own); it fails a model it does not implement in the term that
-// differs, and only there among the terms that do not depend on it; and each `_approx` file,
-// which keeps its style's published approximation, fails the exact model.
+// differs, and only there among the terms that do not depend on it. Each `_approx` file, the
+// style as it ships, passes with what it changes told to pbrcheck (a model option, or a declared
+// approximation measured against the exact model), and fails the exact model without it.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <fstream>
+#include <functional>
 
 #include "check/sweep.h"
 #include "support/fixtures.h"
@@ -84,27 +88,98 @@ TEST_P(Gallery, FailsAModelItDoesNotImplementInTheTermThatDiffers) {
     }
 }
 
-TEST_P(Gallery, ItsApproximationFailsTheExactModel) {
-  const std::string json = path("approx.json");
-  const auto r = test::runPbrcheck("validate --brdf-map " + kGallery + GetParam().name +
-                                   "_approx.json --no-ibl --count 100000 --json " + json);
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  const auto doc = test::readResult(json);
-  EXPECT_FALSE(doc.stage("brdf")->pass());
-}
+// The `_approx` files: each style as it ships, with what it changes from the exact model told
+// to pbrcheck, as a model option in its mapping or as a declared approximation.
+struct Variant {
+  std::string name;
+  std::string exact_model;  // options that undo the mapping's model options ("" where none)
+  std::vector<std::string> approximated;  // the rows its declared approximations measure, in order
+  friend void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
+};
 
-// Two of the approximations are models pbrcheck can now be told: Filament's f90 derived from f0
-// (--f90 filament) and the glTF viewer's directional light (--light directional). Each passes
-// under its option, and the same file still fails the exact default.
-TEST(GalleryModelOptions, TheF90AndDirectionalVariantsPassTheirOptions) {
-  for (const auto& [file, option] :
-       {std::pair<std::string, std::string>{"filament_engine_approx", "--f90 filament"},
-        {"gltf_sample_viewer_approx", "--light directional"}}) {
-    const auto r = test::runPbrcheck("validate --brdf-map " + kGallery + file +
-                                     ".json --no-ibl --count 200000 " + option);
-    EXPECT_EQ(r.exit_code, 0) << file << " " << option << "\n" << r.out << r.err;
+const Variant kVariants[] = {
+    {"gltf_sample_viewer_approx", "--light khr-range", {}},
+    {"filament_engine_approx", "--f90 one", {}},
+    {"threejs_physical_approx", "", {"G_Smith", "V_Smith", "F_Schlick"}},
+    {"unreal_brdf_approx", "--f90 one", {"G_Smith", "V_Smith", "pointLightAttenuation"}},
+    {"babylon_pbr_approx", "", {"D_GGX", "G_Smith", "V_Smith"}},
+    {"godot_forward_approx", "", {"G_Smith", "V_Smith", "specularBRDF"}},
+    {"frostbite_2014_approx", "--f90 one", {"diffuseBRDF"}},
+};
+
+class GalleryVariant : public test::TempDirTest, public ::testing::WithParamInterface<Variant> {
+ protected:
+  // The variant's mapping with `edit` applied, written beside the test's other files.
+  std::string mapping(const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json m;
+    std::ifstream(kGallery + GetParam().name + ".json") >> m;
+    m["shader"] = kGallery + m["shader"].get<std::string>();
+    edit(m);
+    const std::string file = path("mapping.json");
+    std::ofstream(file) << m.dump(2);
+    return file;
+  }
+  check::StageResult validate(const std::string& map, const std::string& options, int exit) {
+    const std::string json = path("r.json");
+    const auto r = test::runPbrcheck("validate --brdf-map " + map + " --no-ibl --json " + json +
+                                     " " + options);
+    EXPECT_EQ(r.exit_code, exit) << options << "\n" << r.out << r.err;
+    return *test::readResult(json).stage("brdf");
+  }
+};
+
+TEST_P(GalleryVariant, PassesWithWhatItChangesDeclaredAndEachApproximationIsMeasured) {
+  const auto brdf = validate(mapping([](nlohmann::json&) {}), "--count 300000", 0);
+  for (const auto& row : brdf.rows) EXPECT_TRUE(row.pass()) << row.name() << " at " << row.where;
+  ASSERT_EQ(brdf.measurements.size(), GetParam().approximated.size());
+  for (size_t k = 0; k < brdf.measurements.size(); ++k) {
+    const auto& m = brdf.measurements[k];
+    EXPECT_EQ(m.name.substr(0, m.name.find(':')), GetParam().approximated[k]);
+    EXPECT_EQ(brdf.row(GetParam().approximated[k]), nullptr)
+        << "an accuracy row, not an equivalence row";
+    EXPECT_GT(m.value, 1e-4) << m.name << ": an approximation differs from the model";
+    EXPECT_TRUE(m.pass()) << m.name << " " << m.value << " at " << m.where;
   }
 }
+
+TEST_P(GalleryVariant, FailsTheExactModelWithoutTheDeclaration) {
+  const auto map = mapping([](nlohmann::json& m) { m.erase("approximations"); });
+  const auto brdf = validate(map, "--count 100000 " + GetParam().exact_model, 1);
+  EXPECT_TRUE(brdf.measurements.empty());
+  EXPECT_FALSE(brdf.pass());
+}
+
+TEST_P(GalleryVariant, AnApproximationBeyondItsThresholdFailsItsMeasurementOnly) {
+  if (GetParam().approximated.empty()) GTEST_SKIP() << "declares no approximation";
+  const auto map = mapping([](nlohmann::json& m) {
+    for (auto& [term, a] : m["approximations"].items())
+      for (const char* key : {"max_error", "max_relative_error"})
+        if (a.contains(key)) a[key] = a[key].get<double>() / 10.0;
+  });
+  const auto brdf = validate(map, "--count 100000", 1);
+  for (const auto& row : brdf.rows) EXPECT_TRUE(row.pass()) << row.name() << " at " << row.where;
+  bool failed = false;
+  for (const auto& m : brdf.measurements) failed = failed || !m.pass();
+  EXPECT_TRUE(failed) << "a threshold a tenth of its measured error fails";
+}
+
+// LearnOpenGL's `4 NdotV NdotL + 0.0001` is a systematic error, not an approximation with a
+// published bound: it fails the exact model in the specular lobe (brdf/mutants.json has it).
+class GalleryTutorial : public test::TempDirTest {};
+
+TEST_F(GalleryTutorial, TheTutorialsEpsilonFailsTheSpecularLobe) {
+  const std::string json = path("r.json");
+  const auto r =
+      test::runPbrcheck("validate --brdf-map " + kGallery +
+                        "learnopengl_approx.json --no-ibl --count 100000 --json " + json);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const auto brdf = test::readResult(json).stage("brdf");
+  ASSERT_NE(brdf->row("specularBRDF"), nullptr);
+  EXPECT_FALSE(brdf->row("specularBRDF")->pass());
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, GalleryVariant, ::testing::ValuesIn(kVariants),
+                         [](const auto& v) { return v.param.name; });
 
 INSTANTIATE_TEST_SUITE_P(Styles, Gallery, ::testing::ValuesIn(kStyles),
                          [](const auto& style) { return style.param.name; });

@@ -4,10 +4,12 @@
 // Babylon.js actually uses: alphaG = roughness^2 + MINIMUMVARIANCE (0.0005), which keeps a
 // perfectly smooth surface's highlight finite (pbrHelperFunctions convertRoughnessToAverageSlope).
 // The mapping feeds D and V through convertRoughnessToAverageSlope(roughness).
-// Expected today: FAIL against the model babylon_pbr.glsl claims, in D_GGX, G_Smith and every
-// composed row, worst for smooth surfaces (alpha 0.002 at the 0.045 floor becomes 0.0025);
-// pbrcheck's model has alpha = roughness^2 exactly.
-// Validate (exit 1 expected):
+// Its mapping declares D and V approximations of the model (alpha = roughness^2 exactly): they
+// are measured against it (up to 0.55 relative in D, 0.20 in V, for the smoothest surfaces, where
+// alpha 0.002 at the 0.045 floor becomes 0.0025), and every other row is checked exactly around
+// the shader's own D and V. Without the declaration it fails in D_GGX, G_Smith and every composed
+// row.
+// Validate:
 //   build/pbrcheck validate --brdf-map tests/data/brdf/gallery/babylon_pbr_approx.json --no-ibl
 
 #define PI 3.1415926535897932384626433832795

@@ -4,11 +4,10 @@
 // grazing reflectance Filament uses at its default (high) quality: f90 derived from f0,
 // f90 = saturate(dot(f0, vec3(50.0 * 0.33))), so that reflectances below 2 % darken at grazing
 // angles too (Filament's fresnel() in brdf.fs; Lagarde & de Rousiers 2014, p. 15).
-// Expected today: FAIL against the model filament_engine.glsl claims, in F_Schlick and the rows
-// built on it, for the configurations whose f0 sums below 0.0606 (dark metals); pbrcheck's F row
-// is Schlick with f90 = 1 (the derived f90 has its own row only for a file that defines the
-// contract overload F_Schlick(LoH, f0, f90)).
-// Validate (exit 1 expected):
+// Its mapping claims --f90 filament, a model pbrcheck has: it passes. With --f90 one it fails in
+// F_Schlick and the rows built on it, for the configurations whose f0 sums below 0.0606 (dark
+// metals).
+// Validate:
 //   build/pbrcheck validate --brdf-map tests/data/brdf/gallery/filament_engine_approx.json --no-ibl
 
 #define saturate(x) clamp(x, 0.0, 1.0)

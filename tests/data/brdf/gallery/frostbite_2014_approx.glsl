@@ -6,10 +6,11 @@
 //     mix(0, 0.5, linearRoughness), energyFactor = mix(1, 1 / 1.51, linearRoughness),
 //     fd90 = energyBias + 2 LdotH^2 linearRoughness), divided by pi (listing 1);
 //   - f90 = saturate(50 dot(f0, 0.33)) for the specular Fresnel (p. 15).
-// Expected today: FAIL against the model frostbite_2014.glsl claims, in diffuseBRDF,
-// computeDirect and shadePointLight (Burley is not Lambert), and in specularBRDF for dark metals
-// (f90 < 1); pbrcheck models neither Burley's diffuse nor f90 from f0.
-// Validate (exit 1 expected):
+// Its mapping claims --diffuse burley --f90 filament and declares the diffuse lobe (the
+// renormalised Burley, up to 1.0 relative at grazing angles on smooth surfaces) an approximation
+// of the model; every other row is checked exactly around it. Without --f90 filament and the
+// declaration it fails in specularBRDF (dark metals) and diffuseBRDF.
+// Validate:
 //   build/pbrcheck validate --brdf-map tests/data/brdf/gallery/frostbite_2014_approx.json --no-ibl
 
 #define saturate(x) clamp(x, 0.0, 1.0)

@@ -4,10 +4,9 @@
 // intensity follows KHR_lights_punctual's light types as the Sample Viewer's getLighIntensity()
 // does, and the mapping evaluates it for a directional light: no range window and no distance
 // falloff, the attenuation is 1 at every distance.
-// Expected today: FAIL against the model gltf_sample_viewer.glsl claims (khr-range, floor 0), in
-// pointLightAttenuation and shadePointLight; every BRDF row passes. pbrcheck's light stage only
-// models point lights (windowed, inverse-square or khr-range falloff), not a directional light.
-// Validate (exit 1 expected):
+// Its mapping claims --light directional, a model pbrcheck has: it passes. With --light
+// khr-range it fails in pointLightAttenuation and shadePointLight; every BRDF row passes.
+// Validate:
 //   build/pbrcheck validate --brdf-map tests/data/brdf/gallery/gltf_sample_viewer_approx.json --no-ibl
 
 const float M_PI = 3.141592653589793;

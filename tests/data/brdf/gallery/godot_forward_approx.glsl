@@ -7,10 +7,11 @@
 //   - Burley's diffuse (DIFFUSE_BURLEY, the default diffuse mode), FD90 - 1 =
 //     2 cLdotH^2 roughness - 0.5;
 //   - f90 = clamp(dot(f0, vec3(50.0 * 0.33)), metallic, 1.0) for the specular Fresnel.
-// Expected today: FAIL against the model godot_forward.glsl claims, in G_Smith (the fit),
-// diffuseBRDF (Burley) and every composed row, and in specularBRDF for dark dielectric-ish f0;
-// pbrcheck models neither Hammon's fit, Burley's diffuse nor a derived f90.
-// Validate (exit 1 expected):
+// Its mapping claims --diffuse burley and declares V (Hammon's fit, 0.29 relative) and the
+// specular lobe (the fit and the metallic-floored f90, 0.33 relative) approximations of the
+// model; every other row is checked exactly around them. Without the declaration it fails in
+// G_Smith and every composed row.
+// Validate:
 //   build/pbrcheck validate --brdf-map tests/data/brdf/gallery/godot_forward_approx.json --no-ibl
 
 #define M_PI 3.14159265359

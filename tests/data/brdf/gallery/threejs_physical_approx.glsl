@@ -6,14 +6,15 @@
 //     exp2((-5.55473 dotVH - 6.98316) dotVH) that Karis 2013 presented (three.js F_Schlick,
 //     bsdfs.glsl.js), blended as f0 (1 - fresnel) + f90 fresnel;
 //   - EPSILON = 1e-6 as the floor of gv + gl in V_GGX_SmithCorrelated, which is reached at
-//     grazing angles (NoV at its floor, NoL ~1e-4, roughness 0.0525) and then clamps V;
-//   - dotVH = saturate(dot(viewDir, halfDir)), which differs from the contract's LoH where
-//     l + v = 0 (the half vector falls back to the normal there).
-// Expected today: FAIL against the model threejs_physical.glsl claims, in F_Schlick and every
-// row built on it (specularBRDF, computeDirect, shadePointLight): the fit differs from
-// (1 - x)^5 by up to about 1e-3 absolute, far beyond fp32, and pbrcheck has no model for it;
-// and in G_Smith at grazing angles (the 1e-6 floor).
-// Validate (exit 1 expected):
+//     grazing angles (NoV at its floor, NoL ~1e-4, roughness 0.0525) and then clamps V.
+// Fresnel reads dotLH as in threejs_physical.glsl (dotVH differs from it by a few 1e-6 where
+// l and v are nearly opposite, and the lobe's Fresnel is checked at the contract's LoH).
+// The mapping declares both as approximations of the model ("approximations"): F_Schlick,
+// G_Smith and V_Smith are accuracy measurements against the exact model (the fit is within
+// 3.8e-3 of (1 - x)^5; the floor halves V at the most grazing configurations), and every other
+// row is checked exactly around the shader's own F and V. Without the declaration it fails in
+// F_Schlick, G_Smith and every row built on them.
+// Validate:
 //   build/pbrcheck validate --brdf-map tests/data/brdf/gallery/threejs_physical_approx.json --no-ibl
 
 #define RECIPROCAL_PI 0.3183098861837907
@@ -83,9 +84,9 @@ vec3 BRDF_GGX( const in vec3 lightDir, const in vec3 viewDir, const in vec3 norm
   float dotNL = saturate( dot( normal, lightDir ) );
   float dotNV = clamp( dot( normal, viewDir ), MIN_DOT_NV, 1.0 );
   float dotNH = saturate( dot( normal, halfDir ) );
-  float dotVH = saturate( dot( viewDir, halfDir ) );
+  float dotLH = saturate( dot( lightDir, halfDir ) );
 
-  vec3 F = F_Schlick( f0, f90, dotVH );
+  vec3 F = F_Schlick( f0, f90, dotLH );
   float V = V_GGX_SmithCorrelated( alpha, dotNL, dotNV );
   float D = D_GGX( alpha, dotNH );
   return F * ( V * D );

@@ -7,10 +7,11 @@
 //   - F_Schlick with f90 = saturate(50 SpecularColor.g) ("anything below 2 % is shadowing");
 //   - the inverse-square falloff over DistSqr + 1 (Karis 2013 eq. 9), not max(DistSqr, floor).
 // The mapping claims the model Vis_SmithJointApprox approximates (smith-ggx-height-correlated).
-// Expected today: FAIL in G_Smith (the linear fit is not Heitz's visibility), F_Schlick (f90 < 1
-// for f0.g < 0.02), pointLightAttenuation (d^2 + 1), and every composed row; pbrcheck models
-// neither the fit, nor f90 from f0, nor d^2 + 1.
-// Validate (exit 1 expected):
+// Its mapping claims --f90 unreal and declares V (the fit, 0.29 relative) and attenuation
+// (d^2 + 1: finite at the light, where 1 / d^2 is not; up to 1.0 relative) approximations of the
+// model; every other row is checked exactly around the shader's own V and falloff. Without the
+// declaration it fails in G_Smith, pointLightAttenuation and every composed row.
+// Validate:
 //   build/pbrcheck validate --brdf-map tests/data/brdf/gallery/unreal_brdf_approx.json --no-ibl
 
 #define saturate(x) clamp(x, 0.0, 1.0)

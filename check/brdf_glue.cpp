@@ -206,8 +206,9 @@ std::string standardDiffuse(const ref::BrdfModel& model) {
 
 // The falloff of the model, in the reference's order of operations (reference/point_light.h).
 std::string standardAttenuation(const ref::BrdfModel& model) {
-  std::string s = "  float d2 = max(distance * distance, pbrcheck_LIGHT_FLOOR);\n";
   if (model.falloff == ref::LightFalloff::kDirectional) return "  return 1.0;\n";
+  std::string s = model.light_cutoff ? "  if (distance >= range) return 0.0;\n" : "";
+  s += "  float d2 = max(distance * distance, pbrcheck_LIGHT_FLOOR);\n";
   if (model.falloff == ref::LightFalloff::kInverseSquare) return s + "  return 1.0 / d2;\n";
   s += "  float x = distance / range;\n  float x2 = x * x;\n"
        "  float window = clamp(1.0 - x2 * x2, 0.0, 1.0);\n";

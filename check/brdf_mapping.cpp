@@ -140,8 +140,8 @@ std::optional<double> modelNumber(const std::optional<JsonReader>& r) {
 }
 
 MappedModel parseModel(const JsonReader& r) {
-  r.requireObject(
-      {"geometry", "diffuse", "light", "f90", "light_floor", "min_roughness", "min_nov"});
+  r.requireObject({"geometry", "diffuse", "light", "f90", "light_floor", "light_cutoff",
+                   "min_roughness", "min_nov"});
   MappedModel m;
   m.geometry = modelChoice(r.optional("geometry"), ref::parseGeometryModel,
                            "smith-schlick-direct, smith-schlick-ibl, smith-ggx-height-correlated");
@@ -151,6 +151,7 @@ MappedModel parseModel(const JsonReader& r) {
                           "windowed, inverse-square, khr-range, directional");
   m.f90 = modelChoice(r.optional("f90"), ref::parseGrazingReflectance, "one, filament, unreal");
   m.light_floor = modelNumber(r.optional("light_floor"));
+  if (const auto c = r.optional("light_cutoff")) m.light_cutoff = c->boolean();
   m.min_roughness = modelNumber(r.optional("min_roughness"));
   m.min_NoV = modelNumber(r.optional("min_nov"));
   return m;
@@ -285,6 +286,7 @@ ref::BrdfModel withMappedModel(ref::BrdfModel base, const MappedModel& m) {
   if (m.falloff) base.falloff = *m.falloff;
   if (m.f90) base.f90 = *m.f90;
   if (m.light_floor) base.light_distance_floor = *m.light_floor;
+  if (m.light_cutoff) base.light_cutoff = *m.light_cutoff;
   if (m.min_roughness) base.min_roughness = *m.min_roughness;
   if (m.min_NoV) base.min_NoV = *m.min_NoV;
   return base;

@@ -32,6 +32,7 @@ struct MappedModel {
   std::optional<ref::LightFalloff> falloff;
   std::optional<ref::GrazingReflectance> f90;
   std::optional<double> light_floor, min_roughness, min_NoV;
+  std::optional<bool> light_cutoff;
 };
 
 struct BrdfMapping {

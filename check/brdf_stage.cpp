@@ -15,6 +15,7 @@ nlohmann::json toJson(const ref::BrdfModel& m) {
           {"light", std::string(ref::name(m.falloff))},
           {"f90", std::string(ref::name(m.f90))},
           {"light_distance_floor", m.light_distance_floor},
+          {"light_cutoff", m.light_cutoff},
           {"min_roughness", m.min_roughness},
           {"min_NoV", m.min_NoV},
           {"min_specular_denominator", m.min_denominator},

@@ -9,7 +9,13 @@ namespace pbrcheck::check {
 
 Singularity singularityOf(const BrdfSample& s, const ref::BrdfModel& model) {
   const glm::dvec3 N(s.N), V(s.V), L(s.L), P(s.P), light(s.light_position_range);
-  if (glm::length(light - P) == 0.0) return Singularity::kLightAtPoint;
+  const double d = glm::length(light - P), range = s.light_position_range.w;
+  if (d == 0.0) return Singularity::kLightAtPoint;
+  // fp32 d is within a few ULP of the exact distance: at the cutoff its side is not defined.
+  // (Only the inverse square jumps there: the windows reach 0 at the range by themselves.)
+  if (model.light_cutoff && model.falloff == ref::LightFalloff::kInverseSquare &&
+      std::abs(d - range) <= 1e-5 * range)
+    return Singularity::kAtCutoff;
   const glm::dvec3 h = V + L;
   const double hh = glm::dot(h, h);
   // The shipped guard's threshold (brdf/brdf.glsl): below it fp32 H is noise or NaN.
@@ -34,6 +40,8 @@ std::string_view describe(Singularity c) {
       return "view and light on the horizon (NoV = NoL = 0)";
     case Singularity::kLightAtPoint:
       return "light at the shaded point";
+    case Singularity::kAtCutoff:
+      return "distance at the light's hard cutoff (the falloff is discontinuous there)";
   }
   return "unknown";
 }

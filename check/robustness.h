@@ -18,6 +18,7 @@ enum class Singularity {
   kMirrorDelta,          // alpha = 0 and NoH within 1e-6 of 1: D is a delta (0 / 0)
   kHorizon,              // NoV = 0 (min NoV 0) and NoL = 0: the lobe has no limit there
   kLightAtPoint,         // the light at the shaded point: L has no direction
+  kAtCutoff,             // d within 1e-5 of the range of a light with a hard cutoff: A jumps
 };
 
 // The class of configuration `s` under `model`, from its exact (float) inputs.

@@ -34,6 +34,7 @@ struct ValidateOptions {
   bool print_sweep = false;
   std::string geometry, diffuse, light, f90;
   std::optional<double> min_roughness, min_NoV, light_floor;
+  bool light_cutoff = false;
   bool no_ibl = false;
   bool no_frame = false;
   bool strict = false;  // robustness findings fail the run

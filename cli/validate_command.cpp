@@ -40,6 +40,7 @@ ref::BrdfModel modelFrom(const ValidateOptions& o, ref::BrdfModel m) {
   parseInto(m.f90, "--f90", o.f90, ref::parseGrazingReflectance,
             "grazing reflectance (one, filament, unreal)");
   if (o.light_floor) m.light_distance_floor = *o.light_floor;
+  if (o.light_cutoff) m.light_cutoff = true;
   if (o.min_roughness) m.min_roughness = *o.min_roughness;
   if (o.min_NoV) m.min_NoV = *o.min_NoV;
   return m;
@@ -126,8 +127,8 @@ void printInputs(std::ostream& out, const check::ValidateOptions& v) {
   out << "\n"
       << "Reference model: geometry " << ref::name(m.geometry) << ", diffuse "
       << ref::name(m.diffuse) << ", light " << ref::name(m.falloff) << " (d^2 floor "
-      << m.light_distance_floor << "), min roughness " << m.min_roughness << ", min NoV "
-      << m.min_NoV
+      << m.light_distance_floor << (m.light_cutoff ? ", cut off at the range" : "")
+      << "), min roughness " << m.min_roughness << ", min NoV " << m.min_NoV
       << (m.f90 == ref::GrazingReflectance::kOne ? "" : ", f90 " + std::string(ref::name(m.f90)))
       << "\n"
       << "Sweep: " << v.brdf.sweep.count << " configurations, seed " << v.brdf.sweep.seed << " ("
@@ -186,6 +187,10 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
                   "Floor of d^2 in the falloff, max(d^2, floor) (default 1e-4; 0 for a plain "
                   "1 / d^2)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_flag(
+      "--light-cutoff", o.light_cutoff,
+      "A hard cutoff of the falloff at the light's range: 0 for d >= range (lights culled "
+      "by their volume)");
   sub->add_option("--min-roughness", o.min_roughness,
                   "Roughness clamp of D_GGX in the reference (default 0.045)")
       ->check(CLI::Range(0.0, 1.0));

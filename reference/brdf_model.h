@@ -71,6 +71,10 @@ struct BrdfModel {
   // The floor of d^2 in the falloff, which keeps a light at d -> 0 finite (Filament's 1e-4); 0
   // for a shader that divides by d^2 as it is.
   double light_distance_floor = 1e-4;
+  // A hard cutoff at the light's range: A(d) = 0 for d >= range, as engines that cull a light by
+  // its volume add to a falloff that never reaches 0 (LearnOpenGL's light volumes). The falloff
+  // is discontinuous at d = range: configurations there are a robustness class.
+  bool light_cutoff = false;
   // D_GGX and G_Smith clamp perceptual roughness from below: a point light in a perfect mirror
   // is a delta that has no pointwise value (0/0 at NoH = 1). Filament's
   // MIN_PERCEPTUAL_ROUGHNESS for fp32.

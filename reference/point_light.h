@@ -25,6 +25,7 @@ struct PointLight {
 //   inverse-square:  1 / max(d^2, f)
 //   khr-range:       saturate(1 - (d / range)^4) / max(d^2, f)      (KHR_lights_punctual)
 //   directional:     1                                               (no falloff)
+// and, with model.light_cutoff, 0 for d >= range (a light culled by its volume).
 // Standard forms (reference/forms.h): d^2 as d * d or pow(d, 2) (the glTF Sample Viewer's),
 // (d / range)^4 by products or pow(x, 4), and the window over d^2 as a quotient or a product
 // with 1 / d^2.
@@ -32,6 +33,8 @@ template <class T>
 T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
   if (model.falloff == LightFalloff::kDirectional)
     return deviated(T(1.0), model, &TermDeviations::attenuation);
+  if (model.light_cutoff && valueOf(distance) >= valueOf(range))
+    return deviated(T(0.0), model, &TermDeviations::attenuation);
   const auto form = [&](bool pows, bool reciprocal) {
     const T d2 =
         max(pows ? pow(distance, T(2.0)) : distance * distance, T(model.light_distance_floor));

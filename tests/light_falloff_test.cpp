@@ -7,6 +7,7 @@
 
 #include "check/brdf_check.h"
 #include "check/mutant.h"
+#include "check/robustness.h"
 #include "check/sweep.h"
 #include "reference/point_light.h"
 #include "support/fixtures.h"
@@ -65,6 +66,40 @@ TEST(LightFalloff, DirectionalIsOneAtEveryDistance) {
   EXPECT_EQ(ref::parseLightFalloff("directional"), LightFalloff::kDirectional);
 }
 
+// A hard cutoff at the range: the falloff below it, exactly 0 from it on; the windowed falloffs
+// reach 0 there anyway.
+TEST(LightFalloff, TheCutoffIsZeroFromTheRangeOnAndTheFalloffBelowIt) {
+  auto m = withFalloff(LightFalloff::kInverseSquare, 0.0);
+  m.light_cutoff = true;
+  for (double d : {0.5, 1.0, 4.999})
+    EXPECT_DOUBLE_EQ(ref::pointLightAttenuation(d, 5.0, m), 1.0 / (d * d)) << d;
+  for (double d : {5.0, 5.001, 100.0}) EXPECT_EQ(ref::pointLightAttenuation(d, 5.0, m), 0.0) << d;
+  auto windowed = withFalloff(LightFalloff::kWindowedInverseSquare);
+  for (double d : {0.5, 4.9, 5.0, 6.0}) {
+    const double without = ref::pointLightAttenuation(d, 5.0, windowed);
+    windowed.light_cutoff = true;
+    EXPECT_DOUBLE_EQ(ref::pointLightAttenuation(d, 5.0, windowed), without) << d;
+    windowed.light_cutoff = false;
+  }
+}
+
+// Where the falloff jumps, the side of an fp32 distance is not defined: a robustness class.
+TEST(LightFalloff, ADistanceAtTheCutoffIsARobustnessConfiguration) {
+  check::BrdfSample s{};
+  s.N = {0.0f, 0.0f, 1.0f, 0.0f};
+  s.V = {0.0f, 0.6f, 0.8f, 0.0f};
+  s.L = {0.0f, 0.0f, 1.0f, 0.0f};
+  s.P = {0.0f, 0.0f, 0.0f, 0.0f};
+  s.color_roughness = {0.5f, 0.5f, 0.5f, 0.5f};
+  s.light_position_range = {0.0f, 0.0f, 2.0f, 2.0f};  // d = range = 2
+  auto m = withFalloff(LightFalloff::kInverseSquare, 0.0);
+  EXPECT_EQ(check::singularityOf(s, m), check::Singularity::kNone);
+  m.light_cutoff = true;
+  EXPECT_EQ(check::singularityOf(s, m), check::Singularity::kAtCutoff);
+  s.light_position_range.w = 2.1f;
+  EXPECT_EQ(check::singularityOf(s, m), check::Singularity::kNone);
+}
+
 TEST(LightFalloff, NamesRoundTrip) {
   for (auto f : {LightFalloff::kWindowedInverseSquare, LightFalloff::kInverseSquare,
                  LightFalloff::kKhrRange})
@@ -104,6 +139,24 @@ TEST_F(LightFalloffOnGpu, PlainInverseSquarePassesItsModelOnly) {
 TEST_F(LightFalloffOnGpu, KhrRangeWindowPassesItsModelOnly) {
   expectClaimedModelOnly(withFalloffGlsl("  return window / max(distance * distance, 1e-4);"),
                          withFalloff(LightFalloff::kKhrRange));
+}
+
+TEST_F(LightFalloffOnGpu, AHardCutoffPassesItsModelAndACutoffInTheWrongPlaceFails) {
+  auto claimed = withFalloff(LightFalloff::kInverseSquare, 0.0);
+  claimed.light_cutoff = true;
+  expectClaimedModelOnly(withFalloffGlsl("  if (distance >= range) return 0.0;\n"
+                                         "  return 1.0 / (distance * distance);"),
+                         claimed);
+  check::SweepSpec sweep = check::defaultSweep();
+  sweep.count = 20000;
+  for (const char* body : {"  return 1.0 / (distance * distance);",  // no cutoff
+                           "  if (distance >= 0.9 * range) return 0.0;\n"
+                           "  return 1.0 / (distance * distance);"}) {
+    check::BrdfKernel kernel(withFalloffGlsl(body));
+    check::StageResult r;
+    r.rows = check::checkBrdf(kernel, sweep, claimed);
+    EXPECT_FALSE(r.row("pointLightAttenuation")->pass()) << body;
+  }
 }
 
 }  // namespace

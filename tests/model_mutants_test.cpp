@@ -29,8 +29,9 @@ const OptionMutants kSets[] = {
     {"diffuse", "burley", "godot_forward", ""},
     {"light", "inverse-square", "learnopengl", ""},
     {"light", "khr-range", "gltf_sample_viewer", ""},
-    {"f90", "filament", "filament_engine_approx", "--f90 filament"},
-    {"light", "directional", "gltf_sample_viewer_approx", "--light directional"},
+    {"f90", "filament", "filament_engine_approx", ""},
+    {"f90", "unreal", "unreal_brdf_approx", ""},
+    {"light", "directional", "gltf_sample_viewer_approx", ""},
 };
 
 // A gross bug lies far past the tolerance (tests/mutation_test asserts the same of brdf/mutants).

@@ -238,7 +238,8 @@ BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfM
     // A robustness row is a warning unless --strict; every other row is a check.
     row.enforced = !row.robustness || options.strict;
     const WorstValue& w = row.stats.worst;
-    if (w.sample >= 0) {
+    // A robustness row names a configuration only where a value there is not finite.
+    if (w.sample >= 0 && !(row.robustness && row.stats.failures == 0)) {
       const BrdfSample s = generateSample(sweep, w.sample);
       row.where = "sample " + std::to_string(w.sample) + ", " +
                   row.stats.components.at(static_cast<size_t>(w.component));

@@ -23,9 +23,11 @@ T G_SchlickGGX(T NoX, T k, const BrdfModel& model) {
 // k for Schlick-GGX. Direct light: k = (r + 1)^2 / 8, Disney's remap "only for analytic light
 // sources"; image-based lighting: k = alpha / 2 = r^2 / 2 (Karis 2013).
 template <class T>
-T schlickK(T roughness, GeometryModel g) {
-  if (g == GeometryModel::kSmithSchlickIbl) return roughness * roughness / T(2.0);
-  return (roughness + T(1.0)) * (roughness + T(1.0)) / T(8.0);
+T schlickK(T roughness, const BrdfModel& model) {
+  // Twin of brdf/brdf.glsl's schlickK: the roughness clamped as in D_GGX, inside.
+  const T r = max(roughness, T(model.min_roughness));
+  if (model.geometry == GeometryModel::kSmithSchlickIbl) return r * r / T(2.0);
+  return (r + T(1.0)) * (r + T(1.0)) / T(8.0);
 }
 
 // The height-correlated Lambda terms NoL sqrt(NoV^2 (1 - a2) + a2) and NoV sqrt(NoL^2 (1 - a2) +
@@ -99,7 +101,7 @@ T G_Smith(T NoV, T NoL, T roughness, const BrdfModel& model) {
   const T r = max(roughness, T(model.min_roughness));
   const T G = model.geometry == GeometryModel::kSmithGgxHeightCorrelated
                   ? G_SmithGgxCorrelated(NoV, NoL, r, model)
-                  : G_SmithSchlick(NoV, NoL, schlickK(r, model.geometry), model);
+                  : G_SmithSchlick(NoV, NoL, schlickK(r, model), model);
   return deviated(G, model, &TermDeviations::G);
 }
 
@@ -109,7 +111,7 @@ T V_Smith(T NoV, T NoL, T roughness, const BrdfModel& model) {
   const T r = max(roughness, T(model.min_roughness));
   const T V = model.geometry == GeometryModel::kSmithGgxHeightCorrelated
                   ? V_SmithGgxCorrelated(NoV, NoL, r, model)
-                  : V_SmithSchlick(NoV, NoL, schlickK(r, model.geometry), model);
+                  : V_SmithSchlick(NoV, NoL, schlickK(r, model), model);
   return deviated(V, model, &TermDeviations::V);
 }
 

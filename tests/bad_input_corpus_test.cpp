@@ -307,8 +307,8 @@ TEST(BadInputCorpusFiles, EveryFileIsUsedByACase) {
     EXPECT_LT(e.file_size(), 64u * 1024) << rel;
   }
   EXPECT_GE(files, 40u);
-  EXPECT_EQ(categories,
-            (std::set<std::string>{"image", "gltf", "scene", "sweep", "glsl", "result"}));
+  EXPECT_EQ(categories, (std::set<std::string>{"image", "gltf", "scene", "sweep", "glsl", "mapping",
+                                               "result"}));
 }
 
 }  // namespace

@@ -136,6 +136,29 @@ TEST_F(Report, TwoResultSetsListTheChangedVerdictsFirst) {
   EXPECT_EQ(html.find("REGRESSION"), std::string::npos);
 }
 
+// A mapped shader with declared approximations: the report shows the model its rows were checked
+// against, the robustness row's meaning, and the approximations as accuracy measurements beside
+// the equivalence rows (the verdicts are the result's own).
+class MappedReport : public test::TempDirTest {};
+
+TEST_F(MappedReport, ShowsTheModelTheRobustnessRowAndTheApproximations) {
+  const fs::path results = path("results"), out = path("report");
+  const std::string map =
+      std::string(PBRCHECK_SOURCE_DIR) + "/tests/data/brdf/gallery/threejs_physical_approx.json";
+  auto r = runPbrcheck("validate --quiet --no-ibl --count 20000 --brdf-map " + map + " --out " +
+                       q(results));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  r = runPbrcheck("report " + q(results) + " -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::string html = slurp(out / "index.html");
+  for (const char* text :
+       {"Reference model:", "geometry smith-ggx-height-correlated", "approximations declared: F V",
+        "robustness: NaN or Inf values", "BRDF: approximations declared in the mapping",
+        "F_Schlick: max |error| against the model",
+        "V_Smith: max relative error against the model"})
+    EXPECT_NE(html.find(text), std::string::npos) << text;
+}
+
 TEST_F(Report, TextIsHtmlEscaped) {
   const fs::path out = root_ / "report_escaped";
   runPbrcheck("report " + q(root_ / "A") + " " + q(b()) + " -o " + q(out));

@@ -63,11 +63,21 @@ TEST(Smith, HeightCorrelatedMatchesHeitzLambda) {
       }
 }
 
-// Karis 2013's k for the two uses: (r + 1)^2 / 8 for analytic lights, r^2 / 2 for IBL.
+BrdfModel withGeometry(GeometryModel g, double min_roughness = 0.0) {
+  BrdfModel m;
+  m.geometry = g;
+  m.min_roughness = min_roughness;
+  return m;
+}
+
+// Karis 2013's k for the two uses: (r + 1)^2 / 8 for analytic lights, r^2 / 2 for IBL; the
+// roughness clamped inside, as the GLSL twin does.
 TEST(Smith, SchlickKRemap) {
-  EXPECT_DOUBLE_EQ(schlickK(0.0, GeometryModel::kSmithSchlickDirect), 1.0 / 8.0);
-  EXPECT_DOUBLE_EQ(schlickK(1.0, GeometryModel::kSmithSchlickDirect), 0.5);
-  EXPECT_DOUBLE_EQ(schlickK(0.6, GeometryModel::kSmithSchlickIbl), 0.18);
+  EXPECT_DOUBLE_EQ(schlickK(0.0, withGeometry(GeometryModel::kSmithSchlickDirect)), 1.0 / 8.0);
+  EXPECT_DOUBLE_EQ(schlickK(1.0, withGeometry(GeometryModel::kSmithSchlickDirect)), 0.5);
+  EXPECT_DOUBLE_EQ(schlickK(0.6, withGeometry(GeometryModel::kSmithSchlickIbl)), 0.18);
+  EXPECT_DOUBLE_EQ(schlickK(0.0, withGeometry(GeometryModel::kSmithSchlickIbl, 0.045)),
+                   0.045 * 0.045 / 2.0);
 }
 
 // Karis 2013: with k = alpha / 2 Schlick's G1 "matches Smith for alpha = 1": there GGX's exact
@@ -77,7 +87,8 @@ TEST(Smith, SchlickIblMatchesExactGgxAtAlphaOne) {
   for (double NoX : {0.01, 0.1, 0.5, 0.9, 1.0}) {
     const double tan2 = (1.0 - NoX * NoX) / (NoX * NoX);
     const double exact = 2.0 / (1.0 + std::sqrt(1.0 + tan2));
-    EXPECT_NEAR(G_SchlickGGX(NoX, schlickK(1.0, GeometryModel::kSmithSchlickIbl), m), exact, 1e-15);
+    EXPECT_NEAR(G_SchlickGGX(NoX, schlickK(1.0, withGeometry(GeometryModel::kSmithSchlickIbl)), m),
+                exact, 1e-15);
   }
 }
 

@@ -12,6 +12,7 @@
 
 #include <fstream>
 #include <functional>
+#include <iterator>
 
 #include "check/sweep.h"
 #include "support/fixtures.h"
@@ -161,6 +162,55 @@ TEST_P(GalleryVariant, AnApproximationBeyondItsThresholdFailsItsMeasurementOnly)
   bool failed = false;
   for (const auto& m : brdf.measurements) failed = failed || !m.pass();
   EXPECT_TRUE(failed) << "a threshold a tenth of its measured error fails";
+}
+
+// Roughness stored in 8 bits (a UNORM8 texture channel): babylon_pbr.glsl with its alpha taken
+// from round(255 r) / 255, and D and V mapped through it, declared approximations of D and V.
+class GalleryEightBitRoughness : public test::TempDirTest {
+ protected:
+  std::string mapping(bool declared) {
+    std::ifstream in(kGallery + "babylon_pbr.glsl");
+    std::string glsl((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string exact = "  return square(roughness);";
+    const auto at = glsl.find(exact);
+    EXPECT_NE(at, std::string::npos) << "babylon_pbr.glsl changed: update the test";
+    glsl.replace(at, exact.size(), "  return square(floor(roughness * 255.0 + 0.5) / 255.0);");
+    std::ofstream(path("babylon_8bit.glsl")) << glsl;
+    nlohmann::json m;
+    std::ifstream(kGallery + "babylon_pbr.json") >> m;
+    m["shader"] = path("babylon_8bit.glsl");
+    m["functions"]["D"] =
+        "normalDistributionFunction_TrowbridgeReitzGGX(NoH, convertRoughnessToAverageSlope("
+        "roughness))";
+    m["functions"]["V"] =
+        "smithVisibility_GGXCorrelated(NoL, NoV, convertRoughnessToAverageSlope(roughness))";
+    if (declared)
+      m["approximations"] = {{"D", {{"max_relative_error", 0.25}, {"about", "8-bit roughness"}}},
+                             {"V", {{"max_relative_error", 0.15}, {"about", "8-bit roughness"}}}};
+    const std::string file = path(declared ? "declared.json" : "undeclared.json");
+    std::ofstream(file) << m.dump(2);
+    return file;
+  }
+  check::StageResult validate(const std::string& map, int exit) {
+    const std::string json = path("r.json");
+    const auto r =
+        test::runPbrcheck("validate --brdf-map " + map + " --no-ibl --count 200000 --json " + json);
+    EXPECT_EQ(r.exit_code, exit) << r.out << r.err;
+    return *test::readResult(json).stage("brdf");
+  }
+};
+
+TEST_F(GalleryEightBitRoughness, IsMeasuredWhereDeclaredAndFailsTheExactModelOtherwise) {
+  const auto declared = validate(mapping(true), 0);
+  ASSERT_EQ(declared.measurements.size(), 3u);  // D_GGX, G_Smith, V_Smith
+  for (const auto& m : declared.measurements) {
+    EXPECT_GT(m.value, 1e-2) << m.name << ": half a step of 1/255 moves alpha by percents";
+    EXPECT_TRUE(m.pass()) << m.name << " " << m.value;
+  }
+  for (const auto& row : declared.rows) EXPECT_TRUE(row.pass()) << row.name() << " " << row.where;
+  const auto undeclared = validate(mapping(false), 1);
+  ASSERT_NE(undeclared.row("D_GGX"), nullptr);
+  EXPECT_FALSE(undeclared.row("D_GGX")->pass());
 }
 
 // LearnOpenGL's `4 NdotV NdotL + 0.0001` is a systematic error, not an approximation with a

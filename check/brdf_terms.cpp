@@ -1,5 +1,6 @@
 #include "check/brdf_terms.h"
 
+#include <cmath>
 #include <regex>
 #include <stdexcept>
 
@@ -268,7 +269,16 @@ BrdfTermInputs termInputs(const BrdfSample& s, const glm::vec4* record,
   g.sv.NoV = value(sv, 1);
   g.sv.NoH = value(sv, 2);
   g.sv.LoH = value(sv, 3);
+  // The GPU's H is one evaluation of normalize(V + L); a lobe that forms its own is another, within
+  // the bound of the exact H: H carries that bound (its distance to the exact H and the exact H's
+  // own), so that a form reading dot(V, H) for LoH is bounded where H is ill-conditioned.
+  const Vec3<G> exact_H = ref::computeSceneVectors(in.N, in.V, in.L, model).H;
   g.sv.H = vec(sv, 4);
+  for (int k = 0; k < 3; ++k) {
+    G& h = k == 0 ? g.sv.H.x : (k == 1 ? g.sv.H.y : g.sv.H.z);
+    const G& e = k == 0 ? exact_H.x : (k == 1 ? exact_H.y : exact_H.z);
+    h = G::withBound(h.value, e.bound + std::abs(h.value - e.value));
+  }
   g.sv.R = vec(sv, 7);
   g.f0 = vec(layout.f0_slot, 0);
   const int light = layout.light_slot;

@@ -23,7 +23,11 @@ template <class T>
 Vec3<T> specularBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
   const Vec3<T> f0 = computeF0(mat, model);
   const T D = D_GGX(sv.NoH, mat.roughness, model);
-  const Vec3<T> F = F_Model(sv.LoH, f0, model);
+  // Fresnel at LoH, or at VoH = dot(V, H) as a lobe that forms its own half vector reads it: equal
+  // in real arithmetic, apart by |V - L| |dH| where V and L are nearly opposite.
+  const Vec3<T> F =
+      anyForm([&] { return F_Model(sv.LoH, f0, model); },
+              [&] { return F_Model(clamp(dot(sv.V, sv.H), T(0.0), T(1.0)), f0, model); });
   const Vec3<T> fs =
       anyForm([&] { return F * (D * V_Smith(sv.NoV, sv.NoL, mat.roughness, model)); },
               [&] {

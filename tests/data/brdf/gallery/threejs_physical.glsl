@@ -16,9 +16,7 @@
 // What differs from three.js to make it exact (three.js's own Fresnel is kept in
 // threejs_physical_approx.glsl): Schlick's (1 - dotVH)^5 by pow() instead of the spherical-
 // Gaussian exp2 fit; dotNV is clamped below at 1e-4 where three.js saturates it to [0, 1]; the
-// half vector falls back to the normal where l + v vanishes, as pbrcheck's contract does, and
-// Fresnel reads dotLH (older three.js's choice; equal to dotVH wherever the half vector is
-// defined, and pbrcheck's LoH where it is not); EPSILON, the floor of gv + gl, is 1e-20 where
+// half vector falls back to the normal where l + v vanishes, as pbrcheck's contract does; EPSILON, the floor of gv + gl, is 1e-20 where
 // three.js has 1e-6, which it reaches at grazing angles (NoV at its 1e-4 floor, NoL ~1e-4,
 // roughness at 0.0525) and which then clamps the visibility (threejs_physical_approx.glsl
 // keeps 1e-6).
@@ -95,9 +93,9 @@ vec3 BRDF_GGX( const in vec3 lightDir, const in vec3 viewDir, const in vec3 norm
   float dotNL = saturate( dot( normal, lightDir ) );
   float dotNV = clamp( dot( normal, viewDir ), MIN_DOT_NV, 1.0 );
   float dotNH = saturate( dot( normal, halfDir ) );
-  float dotLH = saturate( dot( lightDir, halfDir ) );
+  float dotVH = saturate( dot( viewDir, halfDir ) );
 
-  vec3 F = F_Schlick( f0, f90, dotLH );
+  vec3 F = F_Schlick( f0, f90, dotVH );
   float V = V_GGX_SmithCorrelated( alpha, dotNL, dotNV );
   float D = D_GGX( alpha, dotNH );
   return F * ( V * D );

@@ -7,8 +7,6 @@
 //     bsdfs.glsl.js), blended as f0 (1 - fresnel) + f90 fresnel;
 //   - EPSILON = 1e-6 as the floor of gv + gl in V_GGX_SmithCorrelated, which is reached at
 //     grazing angles (NoV at its floor, NoL ~1e-4, roughness 0.0525) and then clamps V.
-// Fresnel reads dotLH as in threejs_physical.glsl (dotVH differs from it by a few 1e-6 where
-// l and v are nearly opposite, and the lobe's Fresnel is checked at the contract's LoH).
 // The mapping declares both as approximations of the model ("approximations"): F_Schlick,
 // G_Smith and V_Smith are accuracy measurements against the exact model (the fit is within
 // 3.8e-3 of (1 - x)^5; the floor halves V at the most grazing configurations), and every other
@@ -84,9 +82,9 @@ vec3 BRDF_GGX( const in vec3 lightDir, const in vec3 viewDir, const in vec3 norm
   float dotNL = saturate( dot( normal, lightDir ) );
   float dotNV = clamp( dot( normal, viewDir ), MIN_DOT_NV, 1.0 );
   float dotNH = saturate( dot( normal, halfDir ) );
-  float dotLH = saturate( dot( lightDir, halfDir ) );
+  float dotVH = saturate( dot( viewDir, halfDir ) );
 
-  vec3 F = F_Schlick( f0, f90, dotLH );
+  vec3 F = F_Schlick( f0, f90, dotVH );
   float V = V_GGX_SmithCorrelated( alpha, dotNL, dotNV );
   float D = D_GGX( alpha, dotNH );
   return F * ( V * D );

@@ -118,7 +118,7 @@ target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrc
 
 
 # bench/compare: benchmark runs against a baseline (Mann-Whitney U and a minimum change).
-pbrcheck_library(pbrcheck_benchcompare bench/compare.cpp)
+pbrcheck_library(pbrcheck_benchcompare bench/compare.cpp bench/paired_ratio.cpp)
 target_link_libraries(pbrcheck_benchcompare PUBLIC pbrcheck_io)
 
 # reports/: the result schema (JSON written and read in one place), results on disk and on the

@@ -52,7 +52,18 @@ nlohmann::json toJson(const std::vector<Approximation>& approximations) {
 ApproximatedRows::ApproximatedRows(const BrdfTermLayout& layout,
                                    const std::vector<Approximation>& approximations)
     : of_(layout.terms.size(), nullptr) {
-  for (size_t t = 0; t < layout.terms.size(); ++t) names_.push_back(layout.terms[t]->name);
+  static const std::map<std::string, Deviation> kByRow = {
+      {"D_GGX", Deviation::kD},
+      {"G_Smith", Deviation::kG},
+      {"V_Smith", Deviation::kV},
+      {"F_Schlick", Deviation::kF},
+      {"specularBRDF", Deviation::kSpecular},
+      {"diffuseBRDF", Deviation::kDiffuse},
+      {"pointLightAttenuation", Deviation::kAttenuation}};
+  for (const BrdfTerm* term : layout.terms) {
+    const auto it = kByRow.find(term->name);
+    deviation_.push_back(it == kByRow.end() ? Deviation::kNone : it->second);
+  }
   for (const auto& a : approximations)
     for (const auto& row : rowsOf(a)) {
       const int t = layout.index(row);
@@ -66,18 +77,35 @@ ApproximatedRows::ApproximatedRows(const BrdfTermLayout& layout,
 
 void ApproximatedRows::setDeviation(size_t t, const float* gpu, const ref::GlslFloat* ref,
                                     ref::TermDeviations& d) const {
-  const std::string& row = names_[t];
   const auto delta = [&](int k) { return double(gpu[k]) - ref[k].value; };
   const auto delta3 = [&](std::array<double, 3>& v) {
     for (int k = 0; k < 3; ++k) v[static_cast<size_t>(k)] = delta(k);
   };
-  if (row == "D_GGX") d.D = delta(0);
-  if (row == "G_Smith") d.G = delta(0);
-  if (row == "V_Smith") d.V = delta(0);
-  if (row == "F_Schlick") delta3(d.F);
-  if (row == "specularBRDF") delta3(d.specular);
-  if (row == "diffuseBRDF") delta3(d.diffuse);
-  if (row == "pointLightAttenuation") d.attenuation = delta(1);
+  switch (deviation_[t]) {
+    case Deviation::kNone:
+      break;
+    case Deviation::kD:
+      d.D = delta(0);
+      break;
+    case Deviation::kG:
+      d.G = delta(0);
+      break;
+    case Deviation::kV:
+      d.V = delta(0);
+      break;
+    case Deviation::kF:
+      delta3(d.F);
+      break;
+    case Deviation::kSpecular:
+      delta3(d.specular);
+      break;
+    case Deviation::kDiffuse:
+      delta3(d.diffuse);
+      break;
+    case Deviation::kAttenuation:
+      d.attenuation = delta(1);
+      break;
+  }
 }
 
 void ApproximatedRows::finish(const GpuIntermediates& gpu, ref::TermDeviations& d) const {

@@ -54,7 +54,9 @@ class ApproximatedRows {
 
  private:
   std::vector<const Approximation*> of_;  // per layout row
-  std::vector<std::string> names_;        // per layout row
+  // Per layout row, the deviation its values set (kNone for a row no deviation is read from).
+  enum class Deviation { kNone, kD, kG, kV, kF, kSpecular, kDiffuse, kAttenuation };
+  std::vector<Deviation> deviation_;
   int count_ = 0;
   bool derive_V_ = false;
 };

@@ -7,6 +7,7 @@
 
 #include "check/brdf_mapping.h"
 #include "check/brdf_terms.h"
+#include "reference/burley.h"
 
 namespace pbrcheck::check {
 namespace {
@@ -195,9 +196,7 @@ std::string burleyDiffuse(const ref::BrdfModel& model) {
 }
 
 std::string standardDiffuse(const ref::BrdfModel& model) {
-  if (model.diffuse == ref::DiffuseModel::kBurley ||
-      model.diffuse == ref::DiffuseModel::kBurleyAlpha)
-    return burleyDiffuse(model);
+  if (ref::isBurley(model.diffuse)) return burleyDiffuse(model);
   if (model.diffuse == ref::DiffuseModel::kLambertFresnelWeighted)
     return "  pbrcheck_sv = sv;\n  return computeDiffuseColor(mat) *\n"
            "         (vec3(1.0) - F_Schlick(sv.LoH, computeF0(mat))) / pbrcheck_PI;\n";

@@ -120,6 +120,10 @@ target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrc
 # bench/compare: benchmark runs against a baseline (Mann-Whitney U and a minimum change).
 pbrcheck_library(pbrcheck_benchcompare bench/compare.cpp bench/paired_ratio.cpp)
 target_link_libraries(pbrcheck_benchcompare PUBLIC pbrcheck_io)
+# bench/history: the history of results in SQLite, and its change points (E-divisive means).
+find_package(SQLite3 REQUIRED)  # libsqlite3-dev
+pbrcheck_library(pbrcheck_history bench/change_points.cpp bench/history_store.cpp)
+target_link_libraries(pbrcheck_history PUBLIC pbrcheck_io Boost::headers SQLite::SQLite3)
 
 # reports/: the result schema (JSON written and read in one place), results on disk and on the
 # terminal.
@@ -150,6 +154,9 @@ target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_htmlreport pbrc
 pkg_check_modules(GLFW3 IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 target_sources(pbrcheck PRIVATE cli/view_command.cpp)
+# pbrcheck history (cli/history_command.h): the stored results and their change points.
+target_sources(pbrcheck PRIVATE cli/history_command.cpp)
+target_link_libraries(pbrcheck PRIVATE pbrcheck_history)
 if(GLFW3_FOUND AND IMGUI_FOUND)
   set(PBRCHECK_HAVE_VIEWER ON)
   pbrcheck_library(pbrcheck_viewer viewer/viewer.cpp)

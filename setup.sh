@@ -17,6 +17,8 @@ packages=(
   # maths, images, JSON, command line
   libglm-dev libboost-dev libopenimageio-dev openimageio-tools libopenexr-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev libtinygltf-dev libpcg-cpp-dev
+  # the history of benchmark results (pbrcheck history, bench --store sqlite:PATH)
+  libsqlite3-dev
   # headless OpenGL: libepoxy loads GL and EGL; Mesa gives the surfaceless platform and llvmpipe
   libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri
   # reports: plots by matplotlib; the browser test opens the report in headless Chromium

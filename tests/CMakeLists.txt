@@ -70,6 +70,13 @@ target_compile_definitions(bench_compare_test PRIVATE
 add_dependencies(bench_compare_test tiny_benchmark)
 pbrcheck_test(paired_ratio_test paired_ratio_test.cpp)
 target_link_libraries(paired_ratio_test PRIVATE pbrcheck_benchcompare)
+pbrcheck_test(change_points_test change_points_test.cpp)
+target_link_libraries(change_points_test PRIVATE pbrcheck_history)
+pbrcheck_test(history_store_test history_store_test.cpp)
+target_link_libraries(history_store_test PRIVATE pbrcheck_history)
+# pbrcheck history through runHistory, its source compiled in (the CLI test needs main.cpp's wiring).
+pbrcheck_test(history_command_test history_command_test.cpp ${CMAKE_SOURCE_DIR}/cli/history_command.cpp)
+target_link_libraries(history_command_test PRIVATE pbrcheck_history CLI11::CLI11)
 pbrcheck_test(mesh_test mesh_test.cpp)
 target_link_libraries(mesh_test PRIVATE pbrcheck_scene)
 pbrcheck_test(textures_test textures_test.cpp)
@@ -102,7 +109,8 @@ add_dependencies(watchdog_test pbrcheck)
 # AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test
     white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test chi2_test
-    scene_test mesh_test textures_test bench_compare_test paired_ratio_test dfg_test cubemap_test irradiance_test
+    scene_test mesh_test textures_test bench_compare_test paired_ratio_test change_points_test
+    history_store_test history_command_test dfg_test cubemap_test irradiance_test
     environment_test image_io_test progress_test stage_test result_json_test brdf_terms_test
     brdf_mapping_test)
 set_tests_properties(${PBRCHECK_UNIT_TESTS} PROPERTIES LABELS unit)

@@ -12,12 +12,15 @@
 //
 // where form i takes part only at points where |value_i - value_0| <= bound_i + bound_0: a form
 // that is singular where the model is not (the G form's 0 / 0 at NoV = 0, where the visibility
-// form has the model's limit) is a different function there, not another rounding of this one.
+// form has the model's limit) is a different function there, not another rounding of this one;
+// so is a form with no finite bound (its divisor's interval reaches 0), which would otherwise
+// let any value pass.
 // With double or float every form but the first is skipped: the reference value is unchanged.
 #pragma once
 
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <type_traits>
 
 #include "reference/glsl_float.h"
@@ -28,6 +31,7 @@ namespace pbrcheck::ref {
 inline void widenByForm(GlslFloat& e, const GlslFloat& first, const GlslFloat& f) {
   const double gap = std::abs(f.value - first.value);
   if (!(gap <= f.bound + first.bound)) return;  // not the same value here (or NaN)
+  if (!std::isfinite(f.bound)) return;          // singular within its inputs' interval
   e.bound = std::max(e.bound, f.bound + gap);
   e.bias = std::max(e.bias, std::min(f.bias + gap, e.bound));
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "reference/cook_torrance.h"
+#include "reference/glsl_float.h"
+#include "reference/scene_vectors.h"
 #include "reference/smith.h"
 
 namespace pbrcheck::ref {
@@ -132,6 +134,60 @@ TEST(Smith, SpecularLobeIsContinuousAtGrazingView) {
       }
     }
   }
+}
+
+// The lobe in the visibility form F (D V), the form whose value at NoV = 0 is the limit (the G
+// form's division by 4 NoL NoV has no finite bound once NoV's interval reaches 0).
+template <class T>
+T visibilityFormLobe(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& m) {
+  const T F = F_Model(sv.LoH, computeF0(mat, m), m).x;
+  return F * (D_GGX(sv.NoH, mat.roughness, m) * V_Smith(sv.NoV, sv.NoL, mat.roughness, m));
+}
+
+// docs/TOLERANCES.md, "Limits": the reference at --min-nov 0 agrees with the reference at
+// --min-nov 1e-6 to within the latter's tolerance, |f_0 - f_1e-6| <= 2 bound + FLT_MIN, when the
+// clamp is counted as what it is, an error of at most 1e-6 in NoV. Without that allowance the
+// clamp is a change of the model that the fp32 tolerance alone sees (at alpha ~ 0.002 the lobe
+// moves by ~1e-3 relative), so a shader clamping at 1e-6 is not mistaken for the limit.
+TEST(Smith, GrazingLimitAgreesWithTheClampedReferenceWithinTheClampsTolerance) {
+  constexpr double kClamp = 1e-6;
+  int beyond_fp32_alone = 0, checked = 0;
+  for (auto g : kModels) {
+    BrdfModel limit = with(g), clamped = with(g);
+    limit.min_NoV = 0.0;
+    clamped.min_NoV = kClamp;
+    for (double r : {0.045, 0.2, 0.5, 1.0})
+      for (double NoV : {0.0, 1e-9, 1e-7, 5e-7, 9.9e-7, 1e-6, 2e-6})
+        for (double theta_l : {0.1, 0.7, 1.2, 1.55}) {
+          const Vec3<double> N{0.0, 0.0, 1.0}, V{std::sqrt(1.0 - NoV * NoV), 0.0, NoV};
+          const Vec3<double> L{-std::sin(theta_l) * 0.8, std::sin(theta_l) * 0.6,
+                               std::cos(theta_l)};
+          MatProps<double> mat;
+          mat.metalness = 0.5;
+          mat.roughness = r;
+          const double f0 = visibilityFormLobe(computeSceneVectors(N, V, L, limit), mat, limit);
+
+          const auto in = [](const Vec3<double>& v) { return Vec3<GlslFloat>{v.x, v.y, v.z}; };
+          SceneVectors<GlslFloat> sv = computeSceneVectors(in(N), in(V), in(L), clamped);
+          MatProps<GlslFloat> gmat;
+          gmat.metalness = 0.5;
+          gmat.roughness = r;
+          const GlslFloat plain = visibilityFormLobe(sv, gmat, clamped);
+          sv.NoV = GlslFloat::withBound(sv.NoV.value, sv.NoV.bound + kClamp);
+          const GlslFloat f = visibilityFormLobe(sv, gmat, clamped);
+          // The reference's lobe is this one (its other form agrees wherever it is defined).
+          ASSERT_NEAR(specularBRDF(computeSceneVectors(N, V, L, limit), mat, limit).x, f0,
+                      1e-12 * f0);
+
+          ASSERT_TRUE(std::isfinite(f.bound)) << name(g) << " r " << r << " NoV " << NoV;
+          EXPECT_LE(std::abs(f0 - f.value), 2.0 * f.bound + kFltMin)
+              << name(g) << " r " << r << " NoV " << NoV << " theta_l " << theta_l;
+          if (std::abs(f0 - plain.value) > 2.0 * plain.bound + kFltMin) ++beyond_fp32_alone;
+          ++checked;
+        }
+  }
+  // The clamp is visible to the fp32 tolerance alone on some grazing configurations.
+  EXPECT_GT(beyond_fp32_alone, 0) << "of " << checked;
 }
 
 }  // namespace

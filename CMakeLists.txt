@@ -135,8 +135,10 @@ target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
 pbrcheck_library(pbrcheck_htmlreport reports/html.cpp reports/report_inputs.cpp reports/page.cpp reports/sections.cpp
                  reports/section_summary.cpp reports/section_equivalence.cpp
                  reports/section_ibl.cpp reports/section_mutants.cpp reports/section_frames.cpp
-                 reports/section_bench.cpp reports/section_reproduce.cpp reports/html_report.cpp)
-target_link_libraries(pbrcheck_htmlreport PUBLIC pbrcheck_reports pbrcheck_benchcompare)
+                 reports/section_bench.cpp reports/section_reproduce.cpp reports/html_report.cpp
+                 reports/history_input.cpp reports/section_history.cpp)
+target_link_libraries(pbrcheck_htmlreport PUBLIC pbrcheck_reports pbrcheck_benchcompare
+                      pbrcheck_history)
 
 # cli/: the pbrcheck command, and its progress bar (a library of its own for the tests).
 pbrcheck_library(pbrcheck_progress cli/progress.cpp)

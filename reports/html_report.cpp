@@ -51,20 +51,27 @@ void drawPlots(const Page& page, const fs::path& dir) {
   fs::remove(log);
 }
 
-// The page, section by section, into `dir`.
-ReportOutcome writePage(const std::vector<ResultSet>& sets, const fs::path& dir) {
+// The page, section by section, into `dir`: the result sets' sections, then the history's.
+ReportOutcome writePage(const std::vector<ResultSet>& sets,
+                        const std::optional<HistoryInput>& history, const fs::path& dir) {
   const Runs runs{sets};
   Page page(dir);
-  const SummaryCounts counts = summarySection(page, runs);
-  equivalenceSection(page, runs);
-  iblSection(page, runs);
-  mutantsSection(page, runs);
-  framesSection(page, runs);
-  benchSection(page, runs);
-  reproduceSection(page, runs);
+  SummaryCounts counts;
+  if (!sets.empty()) {
+    counts = summarySection(page, runs);
+    equivalenceSection(page, runs);
+    iblSection(page, runs);
+    mutantsSection(page, runs);
+    framesSection(page, runs);
+    benchSection(page, runs);
+  }
+  if (history) historySection(page, *history);
+  if (!sets.empty()) reproduceSection(page, runs);
   drawPlots(page, dir);
-  const std::string subtitle =
-      runs.comparing() ? "A: " + sets[0].label + "  against  B: " + sets[1].label : sets[0].label;
+  std::string subtitle = sets.empty() ? "history of " + history->store
+                         : runs.comparing()
+                             ? "A: " + sets[0].label + "  against  B: " + sets[1].label
+                             : sets[0].label;
   writeFileAtomic(dir / "index.html", page.html("pbrcheck report", subtitle));
   return {dir / "index.html", counts.checks, counts.failed, counts.changed};
 }
@@ -91,9 +98,12 @@ void checkDestination(const fs::path& dir, const fs::path& given) {
 
 fs::path plotsScript() { return gpu::shaderRoot() / "reports" / "plots.py"; }
 
-ReportOutcome writeReport(const std::vector<ResultSet>& runs, const fs::path& dir_in) {
-  if (runs.empty() || runs.size() > 2)
-    throw InputError("report: give one result set, or two to compare (A, then B)");
+ReportOutcome writeReport(const std::vector<ResultSet>& runs, const fs::path& dir_in,
+                          const std::optional<HistoryInput>& history) {
+  if ((runs.empty() && !history) || runs.size() > 2)
+    throw InputError(
+        "report: give one result set, or two to compare (A, then B), or a history store "
+        "(--store)");
   const fs::path dir = fs::absolute(dir_in).lexically_normal();
   checkDestination(dir, dir_in);
   // Built beside its destination, renamed into place complete.
@@ -111,7 +121,7 @@ ReportOutcome writeReport(const std::vector<ResultSet>& runs, const fs::path& di
       fs::remove_all(path, e);
     }
   } cleanup{temp};
-  ReportOutcome outcome = writePage(runs, temp);
+  ReportOutcome outcome = writePage(runs, history, temp);
   if (fs::exists(dir, ec)) fs::rename(dir, old);
   fs::rename(temp, dir);
   fs::remove_all(old, ec);

@@ -6,12 +6,16 @@
 // the pbrcheck commit, the date, the commands that reproduce it), then a section per stage.
 // With two (A, then B: two GPUs or drivers, before and after a change): the same, side by side,
 // every error and timing with its change from A to B, and the checks whose verdict changed first.
+// With a history store (reports/history_input.h), a History section: one trend plot per series
+// with its interval and change points; with the store alone, the page is that section.
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "reports/history_input.h"
 #include "reports/report_inputs.h"
 
 namespace pbrcheck::reports {
@@ -24,8 +28,10 @@ struct ReportOutcome {
 
 // Writes into a temporary folder beside `dir`, renamed into place when complete; an existing
 // `dir` is replaced only when it is a previous report (holds index.html) or empty. InputError for
-// a bad destination or when the plots cannot be drawn (python3 with matplotlib is needed).
-ReportOutcome writeReport(const std::vector<ResultSet>& runs, const std::filesystem::path& dir);
+// a bad destination or when the plots cannot be drawn (python3 with matplotlib is needed), and
+// for no result set and no history, or more than two sets.
+ReportOutcome writeReport(const std::vector<ResultSet>& runs, const std::filesystem::path& dir,
+                          const std::optional<HistoryInput>& history = std::nullopt);
 
 std::filesystem::path plotsScript();  // reports/plots.py in the source tree
 

@@ -6,7 +6,10 @@
 PLOTS.json is {"plots": [PLOT, ...]}; each PLOT has "file" (an .svg under OUT_DIR), "kind",
 "title", "xlabel", "ylabel" and, by kind:
   lines    "series": [{"label", "x": [...], "y": [...], "style": "-" | "--" | ":", "color"}],
-           optional "logx", "logy", "hline": {"y", "label"}
+           optional "logx", "logy", "hline": {"y", "label"},
+           "bands": [{"label", "x": [...], "low": [...], "high": [...]}] (shaded between low and high),
+           "vlines": [{"x", "label"}] (a dotted vertical line, its label at the top),
+           "xticks": {"at": [...], "labels": [...]} (labels may hold newlines)
   bars     "categories": [...], "series": [{"label", "y": [...]}], optional "hline"
   heatmap  "x": [...], "y": [...] (cell centres), "z": [[row for y[0]], ...], "zlabel",
            optional "annotate" (print each cell's value), "diverging" (centre the colours on 0)
@@ -49,6 +52,20 @@ def lines(ax, p):
         pts.sort()
         ax.plot([a for a, _ in pts], [b for _, b in pts], s.get("style", "-"), marker=s.get("marker", "o"),
                 markersize=3, linewidth=1.4, label=s["label"], color=s.get("color"))
+    for b in p.get("bands", []):
+        pts = sorted((x, lo, hi) for x, lo, hi in zip(b["x"], b["low"], b["high"])
+                     if finite(x) and finite(lo) and finite(hi))
+        if pts:
+            ax.fill_between([x for x, _, _ in pts], [lo for _, lo, _ in pts], [hi for _, _, hi in pts],
+                            alpha=0.25, linewidth=0, label=b["label"], color=b.get("color"))
+    for v in p.get("vlines", []):
+        ax.axvline(v["x"], color="crimson", linestyle=":", linewidth=1.2)
+        ax.annotate(v["label"], xy=(v["x"], 1.0), xycoords=("data", "axes fraction"),
+                    xytext=(3, -3), textcoords="offset points", ha="left", va="top", fontsize=7,
+                    color="crimson")
+    if "xticks" in p:
+        ax.set_xticks(p["xticks"]["at"])
+        ax.set_xticklabels(p["xticks"]["labels"], fontsize=7)
     if p.get("logy"):
         ax.set_yscale("log")
     if p.get("logx"):

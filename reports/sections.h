@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "reports/history_input.h"
 #include "reports/page.h"
 #include "reports/report_inputs.h"
 
@@ -46,6 +47,8 @@ void mutantsSection(Page& page, const Runs& runs);
 void framesSection(Page& page, const Runs& runs);
 void benchSection(Page& page, const Runs& runs);
 void reproduceSection(Page& page, const Runs& runs);
+// Each series of a history store: its trend, interval and change points (bench/change_points.h).
+void historySection(Page& page, const HistoryInput& history);
 
 // Shared by the sections: every stage of a set with the document it belongs to.
 struct StageOf {

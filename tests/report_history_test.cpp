@@ -71,8 +71,7 @@ fs::path ReportHistory::root_;
 std::map<std::string, nlohmann::json> plotsByTitle(const fs::path& report) {
   std::map<std::string, nlohmann::json> out;
   const auto plots = nlohmann::json::parse(slurp(report / "plots" / "plots.json"));
-  for (const auto& p : plots["plots"])
-    out[p["title"].get<std::string>()] = p;
+  for (const auto& p : plots["plots"]) out[p["title"].get<std::string>()] = p;
   return out;
 }
 

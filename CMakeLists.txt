@@ -118,7 +118,8 @@ target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrc
 
 
 # bench/compare: benchmark runs against a baseline (Mann-Whitney U and a minimum change).
-pbrcheck_library(pbrcheck_benchcompare bench/compare.cpp bench/paired_ratio.cpp)
+pbrcheck_library(pbrcheck_benchcompare bench/compare.cpp bench/paired_ratio.cpp bench/median_interval.cpp
+                 bench/frame_figures.cpp)
 target_link_libraries(pbrcheck_benchcompare PUBLIC pbrcheck_io)
 # bench/history: the history of results in SQLite, and its change points (E-divisive means).
 find_package(SQLite3 REQUIRED)  # libsqlite3-dev
@@ -145,9 +146,9 @@ pbrcheck_library(pbrcheck_progress cli/progress.cpp)
 target_link_libraries(pbrcheck_progress PUBLIC pbrcheck_util)
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
                cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp
-               cli/bench_command.cpp cli/report_command.cpp)
+               cli/bench_command.cpp cli/bench_ab_command.cpp cli/bench_store.cpp cli/report_command.cpp)
 target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
-target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_htmlreport pbrcheck_framebench pbrcheck_progress
+target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_htmlreport pbrcheck_framebench pbrcheck_ab pbrcheck_history pbrcheck_progress
                       CLI11::CLI11)
 
 # viewer/: the interactive viewer, `pbrcheck view` (GLFW and Dear ImGui from Debian: libglfw3-dev,

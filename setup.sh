@@ -12,8 +12,8 @@ packages=(
   # sanitizers and fuzzing (CMakePresets.json asan, fuzz): clang, its ASan/UBSan runtimes and
   # libFuzzer, llvm-symbolizer for the reports' stack traces
   clang libclang-rt-14-dev llvm
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; stress-ng loads the machine for bench/bench_ab_power and the A/B tests
+  libgtest-dev libgmock-dev libbenchmark-dev stress-ng
   # maths, images, JSON, command line
   libglm-dev libboost-dev libopenimageio-dev openimageio-tools libopenexr-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev libtinygltf-dev libpcg-cpp-dev

@@ -8,7 +8,7 @@ target_compile_options(bench_ibl PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(bench_ibl PRIVATE pbrcheck_ibl benchmark::benchmark TBB::tbb)
 
 # The frame-cost matrix (bench/frame_benchmarks.cpp, shared with `pbrcheck bench`).
-add_library(pbrcheck_framebench STATIC frame_benchmarks.cpp)
+add_library(pbrcheck_framebench STATIC frame_benchmarks.cpp calibration.cpp)
 target_compile_options(pbrcheck_framebench PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(pbrcheck_framebench PUBLIC pbrcheck_render pbrcheck_benchcompare pbrcheck_util
                       benchmark::benchmark)
@@ -16,3 +16,13 @@ target_link_libraries(pbrcheck_framebench PUBLIC pbrcheck_render pbrcheck_benchc
 add_executable(bench_frame bench_frame.cpp)
 target_compile_options(bench_frame PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(bench_frame PRIVATE pbrcheck_framebench)
+
+# `pbrcheck bench --ab`: two shaders timed in one process, paired (bench/ab_compare.h).
+add_library(pbrcheck_ab STATIC frame_clock.cpp ab_side.cpp ab_compare.cpp ab_report.cpp)
+target_compile_options(pbrcheck_ab PRIVATE ${PBRCHECK_WARNINGS})
+target_link_libraries(pbrcheck_ab PUBLIC pbrcheck_framebench pbrcheck_check)
+
+# The power of --ab under a stress-ng load, against the stored-baseline mode (issue 12, item 6).
+add_executable(bench_ab_power bench_ab_power.cpp)
+target_compile_options(bench_ab_power PRIVATE ${PBRCHECK_WARNINGS})
+target_link_libraries(bench_ab_power PRIVATE pbrcheck_ab)

@@ -11,6 +11,7 @@
 #include <memory>
 #include <thread>
 
+#include "bench/frame_figures.h"
 #include "gpu/shader_library.h"
 #include "io/error.h"
 #include "render/renderer.h"
@@ -67,13 +68,6 @@ render::Renderer& rendererFor(const std::string& key, const scene::Scene& s,
   return *it->second;
 }
 
-// The default sphere with every map, the procedural emissive and opacity ones too.
-scene::Scene matrixScene() {
-  return scene::defaultScene({"entities.sphere.material.maps.emissive=true",
-                              "entities.sphere.material.maps.opacity=true",
-                              "entities.sphere.material.emissive=[1, 0.6, 0.3]"});
-}
-
 void frame(benchmark::State& state, render::Renderer& r, int w, int h) {
   r.setFrameSize(w, h);
   // Warm-up: the first frames of a variant compile its shaders, size the targets and touch the
@@ -100,39 +94,62 @@ void frame(benchmark::State& state, render::Renderer& r, int w, int h) {
   state.counters["triangles"] = static_cast<double>(r.triangles());
 }
 
+// The median's 95% interval over the repetitions as two more aggregates of every benchmark
+// (_ci_low, _ci_high in the JSON and the table; NaN below 6 repetitions).
+double ciLow(const std::vector<double>& v) { return medianInterval(v).low; }
+double ciHigh(const std::vector<double>& v) { return medianInterval(v).high; }
+
 void registerFrame(const std::string& name, std::function<void(benchmark::State&)> body) {
   benchmark::RegisterBenchmark(name.c_str(), std::move(body))
       ->UseManualTime()
-      ->Unit(benchmark::kMillisecond);
+      ->Unit(benchmark::kMillisecond)
+      ->ComputeStatistics("ci_low", ciLow)
+      ->ComputeStatistics("ci_high", ciHigh);
 }
 
 std::string resolution(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 }  // namespace
 
-std::string registerFrameBenchmarks(const FrameBenchOptions& o) {
+scene::Scene matrixScene(int segments) {
+  scene::Scene s = scene::defaultScene({"entities.sphere.material.maps.emissive=true",
+                                        "entities.sphere.material.maps.opacity=true",
+                                        "entities.sphere.material.emissive=[1, 0.6, 0.3]"});
+  if (segments > 0) s.entities[1].mesh.segments = segments;
+  return s;
+}
+
+std::vector<FrameCase> frameCases() {
+  std::vector<FrameCase> cases;
   for (const auto& [w, h] : kResolutions)
     for (const auto& maps : kMapCases)
       for (float rough : kRoughness) {
         char name[96];
         std::snprintf(name, sizeof name, "Frame/%s/r%.2f/%s", maps.name, rough,
                       resolution(w, h).c_str());
-        registerFrame(name, [=, w = w, h = h](benchmark::State& state) {
-          render::Renderer& r = rendererFor("matrix", matrixScene(), o);
-          r.setMaterialOverride(rough, maps.bits);
-          frame(state, r, w, h);
-          r.setMaterialOverride(std::nullopt, std::nullopt);
-        });
+        cases.push_back({name, maps.bits, rough, 0, w, h});
       }
-  // Cost against triangles: the sphere's tessellation, every map, 1280 x 720.
   for (int segments : kSegments)
-    registerFrame("Frame/tessellation/" + std::to_string(segments) + "/1280x720",
-                  [=](benchmark::State& state) {
-                    scene::Scene s = matrixScene();
-                    s.entities[1].mesh.segments = segments;
-                    frame(state, rendererFor("segments" + std::to_string(segments), s, o), 1280,
-                          720);
-                  });
+    cases.push_back({"Frame/tessellation/" + std::to_string(segments) + "/1280x720", 0xff, -1.0f,
+                     segments, 1280, 720});
+  return cases;
+}
+
+std::string registerFrameBenchmarks(const FrameBenchOptions& o) {
+  // The matrix, then cost against triangles: the sphere's tessellation, every map, 1280 x 720.
+  for (const FrameCase& c : frameCases())
+    registerFrame(c.name, [=](benchmark::State& state) {
+      if (c.segments > 0) {
+        frame(state,
+              rendererFor("segments" + std::to_string(c.segments), matrixScene(c.segments), o),
+              c.width, c.height);
+        return;
+      }
+      render::Renderer& r = rendererFor("matrix", matrixScene(), o);
+      r.setMaterialOverride(c.roughness, c.maps);
+      frame(state, r, c.width, c.height);
+      r.setMaterialOverride(std::nullopt, std::nullopt);
+    });
   if (!o.lab_scene) return "lab scene: left out";
   const auto lab_file = gpu::shaderRoot() / "scenes/lab.json";
   try {
@@ -171,61 +188,59 @@ void addFrameBenchContext(const gpu::GpuInfo& gpu, const FrameBenchOptions& o) {
 }
 
 void printFrameSummary(std::ostream& out, const std::map<std::string, BenchmarkRuns>& runs) {
-  auto ms = [&](const std::string& name) {
-    auto it = runs.find(name + "/manual_time");  // Google Benchmark's name for manual time
-    if (it == runs.end()) it = runs.find(name);
-    return it == runs.end() ? NAN : median(it->second.real_ns) / 1e6;
-  };
-  // Each section is printed only where the run (a --filter) measured something for it.
+  // Each section is printed only where the run (a --filter) measured something for it; every
+  // figure with its 95% interval (bench/frame_figures.h).
   auto section = [&out](const char* title, const std::string& body) {
     if (!body.empty()) out << title << "\n" << body;
   };
   char line[256];
   std::string body;
   for (const auto& maps : kMapCases) {
-    double log_sum = 0.0;
-    int n = 0;
+    std::vector<std::pair<std::string, std::string>> cells;
     for (const auto& [w, h] : kResolutions)
       for (float rough : kRoughness) {
         char a[96], b[96];
         std::snprintf(a, sizeof a, "Frame/%s/r%.2f/%s", maps.name, rough, resolution(w, h).c_str());
         std::snprintf(b, sizeof b, "Frame/none/r%.2f/%s", rough, resolution(w, h).c_str());
-        const double ratio = ms(a) / ms(b);
-        if (std::isfinite(ratio) && ratio > 0.0) log_sum += std::log(ratio), ++n;
+        cells.push_back({a, b});
       }
-    if (n == 0) continue;
-    std::snprintf(line, sizeof line, "  %-13s %6.3f  (%d cases)\n", maps.name,
-                  std::exp(log_sum / n), n);
+    const RatioFigure r = geometricMeanRatio(runs, cells);
+    if (r.cells == 0) continue;
+    std::snprintf(line, sizeof line, "  %-13s %s  (%d cases)\n", maps.name,
+                  describeRatio(r).c_str(), r.cells);
     body += line;
   }
   section(
       "Frame cost of each map, as a ratio to no maps (geometric mean over the roughness and "
-      "resolution run):",
+      "resolution run; 95% bootstrap interval):",
       body);
   body.clear();
   for (const auto& [w, h] : kResolutions) {
-    const double t = ms("Frame/all/r0.50/" + resolution(w, h));
-    if (!std::isfinite(t)) continue;
-    std::snprintf(line, sizeof line, "  %-10s %8.2f ms  %7.2f Mpix/s  %7.3f ms per Mpix\n",
-                  resolution(w, h).c_str(), t, w * h / 1e3 / t, t / (w * h / 1e6));
+    const MedianInterval t = frameMs(runs, "Frame/all/r0.50/" + resolution(w, h));
+    if (!std::isfinite(t.median)) continue;
+    std::snprintf(line, sizeof line, "  %-10s %s  %7.2f Mpix/s  %7.3f ms per Mpix\n",
+                  resolution(w, h).c_str(), describeMs(t).c_str(), w * h / 1e3 / t.median,
+                  t.median / (w * h / 1e6));
     body += line;
   }
-  section("Cost against pixels (every map, roughness 0.5):", body);
+  section("Cost against pixels (every map, roughness 0.5; median and its 95% interval):", body);
   body.clear();
   for (int segments : kSegments) {
-    const double t = ms("Frame/tessellation/" + std::to_string(segments) + "/1280x720");
-    if (!std::isfinite(t)) continue;
+    const MedianInterval t =
+        frameMs(runs, "Frame/tessellation/" + std::to_string(segments) + "/1280x720");
+    if (!std::isfinite(t.median)) continue;
     const double triangles = 2.0 * segments * (segments / 2 - 1);
-    std::snprintf(line, sizeof line, "  %5d segments %9.0f triangles %8.2f ms\n", segments,
-                  triangles, t);
+    std::snprintf(line, sizeof line, "  %5d segments %9.0f triangles %s\n", segments, triangles,
+                  describeMs(t).c_str());
     body += line;
   }
   section("Cost against triangles (every map, 1280x720):", body);
   body.clear();
   for (const auto& [w, h] : kResolutions) {
-    const double t = ms("Frame/lab/" + resolution(w, h));
-    if (!std::isfinite(t)) continue;
-    std::snprintf(line, sizeof line, "  %-10s %8.2f ms\n", resolution(w, h).c_str(), t);
+    const MedianInterval t = frameMs(runs, "Frame/lab/" + resolution(w, h));
+    if (!std::isfinite(t.median)) continue;
+    std::snprintf(line, sizeof line, "  %-10s %s\n", resolution(w, h).c_str(),
+                  describeMs(t).c_str());
     body += line;
   }
   section("Lab scene:", body);

@@ -10,10 +10,12 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "bench/compare.h"
 #include "gpu/context.h"
 #include "gpu/shader_source.h"
+#include "scene/scene.h"
 
 namespace pbrcheck::bench {
 
@@ -22,6 +24,22 @@ struct FrameBenchOptions {
   gpu::IncludeOptions overrides;  // shader stand-ins (a slowed shader, a variant of one's own)
   bool lab_scene = true;          // when the shared assets have it
 };
+
+// One case of the matrix or of the tessellation sweep, as `bench --ab` times it outside Google
+// Benchmark: the default sphere with `maps` (bits of scene::MapKind) at `roughness`, `segments`
+// (0: the scene's own tessellation), `width` x `height`.
+struct FrameCase {
+  std::string name;  // as registered: "Frame/all/r0.50/640x360"
+  int maps = 0;
+  float roughness = 0.5f;
+  int segments = 0;
+  int width = 640, height = 360;
+};
+std::vector<FrameCase> frameCases();
+
+// The matrix's scene: the default sphere with every map, the procedural emissive and opacity ones
+// too; with `segments` > 0 the sphere tessellated so.
+scene::Scene matrixScene(int segments = 0);
 
 // Registers every benchmark; the GL context must exist and outlive the run. Returns a line about
 // the lab's scene (registered, or why not).

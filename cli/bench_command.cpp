@@ -2,7 +2,6 @@
 // its JSON (Google Benchmark's own format, readable by its tools/compare.py), the headline
 // summary, and the comparison with a baseline run (bench/compare.h): exit 1 on a regression.
 #include <benchmark/benchmark.h>
-#include <regex.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,11 +9,16 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "bench/calibration.h"
 #include "bench/compare.h"
 #include "bench/frame_benchmarks.h"
+#include "bench/history_store.h"
+#include "cli/bench_filter.h"
+#include "cli/bench_store.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "gpu/context.h"
@@ -25,18 +29,6 @@ namespace pbrcheck::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Google Benchmark matches filters as POSIX extended regular expressions.
-void checkFilter(const std::string& filter) {
-  regex_t re;
-  const int err = regcomp(&re, filter.c_str(), REG_EXTENDED | REG_NOSUB);
-  if (err != 0) {
-    char msg[256];
-    regerror(err, &re, msg, sizeof msg);
-    throw InputError("--filter " + filter + ": not a regular expression: " + msg);
-  }
-  regfree(&re);
-}
 
 // Google Benchmark writes the run's JSON as it goes, to a temporary file of the system's temporary
 // folder; once complete it is copied to its destination atomically (io/files.h), so that a run
@@ -113,6 +105,49 @@ class ProgressReporter : public benchmark::BenchmarkReporter {
 // --quick: the cost of each map at one roughness and resolution, and of every map against pixels.
 constexpr const char* kQuickFilter = "Frame/[a-z]+/r0\\.50/640x360|Frame/all/r0\\.50/";
 
+// The run against a stored one: the machine's change first (the calibration), then the deltas.
+int compareWithBaseline(const BenchOptions& o,
+                        const std::map<std::string, bench::BenchmarkRuns>& baseline,
+                        const std::map<std::string, bench::BenchmarkRuns>& runs) {
+  bench::CompareOptions compare;
+  compare.alpha = o.alpha;
+  compare.min_relative_change = o.min_change.value_or(0.05);
+  const bench::MachineChange machine = bench::machineChange(baseline, runs);
+  std::cout << "\nThe machine against the baseline's (the calibration, bench/calibration.h):";
+  if (!machine.known) std::cout << " unknown (the baseline has no calibration figures)";
+  for (const auto& [name, change] : machine.change) {
+    char figure[32];
+    std::snprintf(figure, sizeof figure, "%+.1f%%", 100.0 * change);
+    std::cout << " " << name << " " << figure;
+  }
+  std::cout << "\n";
+  const auto deltas = bench::compareRuns(baseline, runs, compare);
+  std::cout << "\nAgainst the baseline " << o.baseline << " (two-sided Mann-Whitney U at alpha "
+            << o.alpha << ", and a change of the median beyond "
+            << 100.0 * compare.min_relative_change << "%):\n";
+  bench::printDeltas(std::cout, deltas, !o.no_color && ::isatty(STDOUT_FILENO));
+  int regressions = 0, improvements = 0, compared = 0;
+  for (const auto& d : deltas) {
+    if (d.missing || bench::isCalibration(d.name)) continue;
+    ++compared;
+    regressions += d.regression ? 1 : 0;
+    improvements += d.improvement ? 1 : 0;
+  }
+  // A machine that changed by more than the change asked for cannot tell it from the shader's.
+  if (machine.known && machine.largest > compare.min_relative_change) {
+    char figure[32];
+    std::snprintf(figure, sizeof figure, "%.1f%%", 100.0 * machine.largest);
+    std::cout << "bench: UNRELIABLE: the machine changed by " << figure
+              << " since the baseline, more than the " << 100.0 * compare.min_relative_change
+              << "% asked for; the deltas above compare the machine as much as the shader. "
+                 "Compare two shaders in one process with --ab OLD NEW.\n";
+    return kExitPass;
+  }
+  std::cout << "bench: " << (regressions ? "REGRESSION" : "no regression") << " (" << compared
+            << " compared, " << regressions << " regressed, " << improvements << " improved)\n";
+  return regressions ? kExitCheckFailed : kExitPass;
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app, BenchOptions& o) {
@@ -142,8 +177,33 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
                   "Significance level of the two-sided Mann-Whitney U test (default 0.05)")
       ->check(CLI::Range(1e-6, 0.5));
   sub->add_option("--min-change", o.min_change,
-                  "Smallest relative change of the median that counts (default 0.05: 5%)")
+                  "Smallest relative change that counts (default 0.05 against a --baseline, 0.02 "
+                  "for --ab)")
       ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--ab", o.ab,
+                  "Compare two shaders in this process, paired and interleaved: OLD NEW, each a "
+                  "BRDF file (for brdf/brdf.glsl), a shader folder laid out like the project's, or "
+                  "a mapping file (.json); exit 1 on a regression of B against A. The cases are "
+                  "--filter's of the matrix (default Frame/all/r0.50/640x360)")
+      ->expected(2);
+  sub->add_option("--max-seconds", o.max_seconds,
+                  "--ab: the time budget of the whole comparison; pairs are added until each "
+                  "case's interval decides or its share is spent (default 60)")
+      ->check(CLI::Range(1.0, 86400.0));
+  sub->add_option("--min-pairs", o.min_pairs,
+                  "--ab: pairs timed before the interval may decide (default 20)")
+      ->check(CLI::Range(6, 100000));
+  sub->add_option("--clock", o.clock,
+                  "--ab: what a frame is timed by: auto (CPU time on a software rasterizer, the "
+                  "GL timer query on a GPU), wall, cpu or gl_timer");
+  sub->add_option("--confidence", o.confidence,
+                  "--ab: the confidence level of the intervals (default 0.95)")
+      ->check(CLI::Range(0.5, 0.999));
+  sub->add_option("--store", o.store,
+                  "Also write the run's figures into a history store: sqlite:PATH (pbrcheck "
+                  "history, report --store)");
+  sub->add_option("--commit", o.commit,
+                  "The commit the stored rows are of (default: pbrcheck's own build commit)");
   sub->add_option("--bake-size", o.bake_size, "Face size of the environment's bake (default 256)");
   sub->add_flag("--no-lab", o.no_lab, "Leave out the lab's scene (scenes/lab.json)");
   sub->add_flag("--list", o.list, "List the benchmarks and exit");
@@ -155,6 +215,7 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
 }
 
 int runBench(const BenchOptions& given) {
+  if (!given.ab.empty()) return runBenchAb(given);
   BenchOptions o = given;
   if (o.quick) {
     if (!o.filter.empty())
@@ -162,9 +223,11 @@ int runBench(const BenchOptions& given) {
     o.filter = kQuickFilter;
   }
   // Every input is checked before the GPU is touched.
-  if (!o.filter.empty()) checkFilter(o.filter);
+  if (!o.filter.empty()) BenchFilter{o.filter};
   std::map<std::string, bench::BenchmarkRuns> baseline;
   if (!o.baseline.empty()) baseline = bench::readBenchmarkJson(o.baseline);
+  std::optional<bench::HistoryStore> store;
+  if (!o.store.empty()) store = bench::HistoryStore::open(o.store);
   bench::FrameBenchOptions options;
   options.bake_size = o.bake_size;
   options.overrides = shaderOverrides(o.shaders);
@@ -172,7 +235,9 @@ int runBench(const BenchOptions& given) {
   const RunFile file(o.out);
 
   std::vector<std::string> args = {"pbrcheck bench"};
-  if (!o.filter.empty()) args.push_back("--benchmark_filter=" + o.filter);
+  // The calibration runs in every run (bench/calibration.h).
+  if (!o.filter.empty())
+    args.push_back("--benchmark_filter=(" + o.filter + ")|^" + bench::kCalibrationPrefix);
   if (o.list) {
     args.push_back("--benchmark_list_tests=true");
   } else {
@@ -192,6 +257,7 @@ int runBench(const BenchOptions& given) {
 
   auto ctx = gpu::Context::create({.device = o.gpu.device});
   const std::string lab = bench::registerFrameBenchmarks(options);
+  bench::registerCalibrationBenchmarks(o.bake_size);
   bench::addFrameBenchContext(ctx->info(), options);
   if (!o.list)
     std::cout << "GPU: " << ctx->info().renderer << " | " << ctx->info().version << " ["
@@ -210,7 +276,8 @@ int runBench(const BenchOptions& given) {
   const size_t ran = benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   bench::releaseFrameBenchmarks();
-  if (ran == 0)
+  bench::releaseCalibrationBenchmarks();
+  if (ran <= 2 && !o.filter.empty())
     throw InputError("--filter " + o.filter + ": no benchmark matches (see pbrcheck bench --list)");
   if (o.list) return kExitPass;
 
@@ -220,25 +287,12 @@ int runBench(const BenchOptions& given) {
   bench::printFrameSummary(std::cout, runs);
   if (!file.destination.empty())
     std::cout << "Run written to " << file.destination.string() << "\n";
-  if (o.baseline.empty()) return kExitPass;
-
-  bench::CompareOptions compare;
-  compare.alpha = o.alpha;
-  compare.min_relative_change = o.min_change;
-  const auto deltas = bench::compareRuns(baseline, runs, compare);
-  std::cout << "\nAgainst the baseline " << o.baseline << " (two-sided Mann-Whitney U at alpha "
-            << o.alpha << ", and a change of the median beyond " << 100.0 * o.min_change << "%):\n";
-  bench::printDeltas(std::cout, deltas, !o.no_color && ::isatty(STDOUT_FILENO));
-  int regressions = 0, improvements = 0, compared = 0;
-  for (const auto& d : deltas) {
-    if (d.missing) continue;
-    ++compared;
-    regressions += d.regression ? 1 : 0;
-    improvements += d.improvement ? 1 : 0;
+  if (store) {
+    store->write(matrixRecords(runs, runProvenance(o.commit, ctx->info())));
+    std::cout << "Stored in " << o.store << "\n";
   }
-  std::cout << "bench: " << (regressions ? "REGRESSION" : "no regression") << " (" << compared
-            << " compared, " << regressions << " regressed, " << improvements << " improved)\n";
-  return regressions ? kExitCheckFailed : kExitPass;
+  if (o.baseline.empty()) return kExitPass;
+  return compareWithBaseline(o, baseline, runs);
 }
 
 }  // namespace pbrcheck::cli

@@ -80,14 +80,22 @@ struct BenchOptions {
   GpuOptions gpu;
   std::string filter;
   bool quick = false;  // --quick: the map cases at r0.50 640x360 and every map at each resolution
-  int repetitions = 5;
+  int repetitions = 6;  // the fewest with a 95% interval of the median
   double min_time = 0.1;
   std::string out, baseline;
-  double alpha = 0.05, min_change = 0.05;
+  double alpha = 0.05;
+  std::optional<double> min_change;  // 0.05 against a baseline, 0.02 for --ab
   int bake_size = 256;
   bool no_lab = false, list = false, no_color = false, no_interleave = false;
   std::vector<std::string> shaders;
+  std::vector<std::string> ab;  // --ab OLD NEW
+  double max_seconds = 60.0, confidence = 0.95;
+  int min_pairs = 20;
+  std::string clock = "auto";
+  std::string store, commit;  // --store sqlite:PATH, --commit LABEL (the rows' commit)
 };
+// `bench --ab OLD NEW` (cli/bench_ab_command.cpp).
+int runBenchAb(const BenchOptions& options);
 void addBenchCommand(CLI::App& app, BenchOptions& options);
 int runBench(const BenchOptions& options);
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/history_command.h"
 #include "gpu/gl_faults.h"
 #include "io/error.h"
 #include "util/provenance.h"
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
   cli::addRenderCommand(app, render);
   cli::BenchOptions bench;
   cli::addBenchCommand(app, bench);
+  cli::HistoryOptions history;
+  cli::addHistoryCommand(app, history);
   cli::ReportOptions report;
   cli::addReportCommand(app, report);
   cli::DevicesOptions devices;
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "bake") return cli::runBake(bake);
       if (sub->get_name() == "render") return cli::runRender(render);
       if (sub->get_name() == "bench") return cli::runBench(bench);
+      if (sub->get_name() == "history") return cli::runHistory(history);
       if (sub->get_name() == "devices") return cli::runDevices(devices);
       if (sub->get_name() == "report") return cli::runReport(report);
       if (sub->get_name() == "view") return cli::runView(view);

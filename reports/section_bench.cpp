@@ -8,6 +8,7 @@
 #include <set>
 
 #include "bench/compare.h"
+#include "bench/frame_figures.h"
 #include "reports/html.h"
 #include "reports/sections.h"
 
@@ -40,24 +41,24 @@ double pixelsOf(const std::string& wxh) {
 }
 
 // Each map's frame time over the time without maps: the geometric mean of the ratio over the
-// (roughness, resolution) cells measured with both.
-std::map<std::string, double> mapRatios(const Matrix& m) {
-  std::map<std::string, std::pair<double, int>> logs;
+// (roughness, resolution) cells measured with both, with its bootstrap interval
+// (bench/frame_figures.h, as the terminal summary gives it).
+std::map<std::string, bench::RatioFigure> mapRatios(const Matrix& m) {
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> cells;
   for (const auto& [key, ms] : m.cells) {
     const auto& [map, r, res] = key;
-    const auto none = m.cells.find({"none", r, res});
-    if (none == m.cells.end()) continue;
-    logs[map].first += std::log(ms / none->second);
-    logs[map].second += 1;
+    if (m.cells.count({"none", r, res}))
+      cells[map].push_back({"Frame/" + map + "/r" + r + "/" + res, "Frame/none/r" + r + "/" + res});
   }
-  std::map<std::string, double> out;
-  for (const auto& [map, l] : logs) out[map] = std::exp(l.first / l.second);
+  std::map<std::string, bench::RatioFigure> out;
+  for (const auto& [map, c] : cells) out[map] = bench::geometricMeanRatio(*m.runs, c);
   return out;
 }
 
 void mapCost(Page& page, const Runs& runs, const std::vector<std::optional<Matrix>>& m) {
-  std::vector<std::map<std::string, double>> ratios;
-  for (const auto& x : m) ratios.push_back(x ? mapRatios(*x) : std::map<std::string, double>{});
+  std::vector<std::map<std::string, bench::RatioFigure>> ratios;
+  for (const auto& x : m)
+    ratios.push_back(x ? mapRatios(*x) : std::map<std::string, bench::RatioFigure>{});
   std::vector<std::string> maps;  // the matrix's own order of map cases
   for (const char* name : {"none", "albedo", "normal", "roughness", "metalness", "ao", "emissive",
                            "opacity", "displacement", "all"})
@@ -71,14 +72,16 @@ void mapCost(Page& page, const Runs& runs, const std::vector<std::optional<Matri
     if (!m[k]) continue;
     nlohmann::json y = nlohmann::json::array();
     for (const auto& map : maps)
-      y.push_back(ratios[k].count(map) ? nlohmann::json(ratios[k][map]) : nlohmann::json(nullptr));
+      y.push_back(ratios[k].count(map) ? nlohmann::json(ratios[k][map].estimate)
+                                       : nlohmann::json(nullptr));
     bars.push_back({{"label", runs.comparing() ? runs.name(k) : "ratio to no maps"}, {"y", y}});
     t.head.push_back(runs.label("ratio to none", k));
   }
   for (const auto& map : maps) {
     std::vector<HtmlTable::Cell> row = {{map, ""}};
     for (size_t k = 0; k < m.size(); ++k)
-      if (m[k]) row.push_back({ratios[k].count(map) ? format(ratios[k][map]) : "-", ""});
+      if (m[k])
+        row.push_back({ratios[k].count(map) ? bench::describeRatio(ratios[k][map]) : "-", ""});
     t.add(row);
   }
   page.figure(page.plot({{"kind", "bars"},
@@ -89,12 +92,12 @@ void mapCost(Page& page, const Runs& runs, const std::vector<std::optional<Matri
                          {"series", bars}},
                         "map_cost"),
               "The geometric mean over roughness and resolution of each map's frame time over the "
-              "time without maps");
+              "time without maps; the table gives each with its 95% bootstrap interval");
   page.table(t);
 }
 
 void resolutionCost(Page& page, const Runs& runs, const std::vector<std::optional<Matrix>>& m) {
-  nlohmann::json series = nlohmann::json::array();
+  nlohmann::json series = nlohmann::json::array(), bands = nlohmann::json::array();
   HtmlTable t;
   t.head = {"every map, roughness 0.5"};
   for (size_t k = 0; k < m.size(); ++k) {
@@ -103,11 +106,18 @@ void resolutionCost(Page& page, const Runs& runs, const std::vector<std::optiona
     t.head.push_back(runs.label("Mpix/s", k));
     for (const char* map : {"none", "all"}) {
       nlohmann::json x = nlohmann::json::array(), y = nlohmann::json::array();
+      nlohmann::json low = nlohmann::json::array(), high = nlohmann::json::array();
       for (const auto& [key, ms] : m[k]->cells)
         if (std::get<0>(key) == map && std::get<1>(key) == "0.50") {
           x.push_back(pixelsOf(std::get<2>(key)) / 1e6);
           y.push_back(ms);
+          const bench::MedianInterval i = bench::frameMs(
+              *m[k]->runs, "Frame/" + std::get<0>(key) + "/r0.50/" + std::get<2>(key));
+          low.push_back(i.bounded() ? i.low : ms);
+          high.push_back(i.bounded() ? i.high : ms);
         }
+      if (!x.empty())
+        bands.push_back({{"label", "95% interval"}, {"x", x}, {"low", low}, {"high", high}});
       if (!x.empty())
         series.push_back(
             {{"label",
@@ -122,16 +132,18 @@ void resolutionCost(Page& page, const Runs& runs, const std::vector<std::optiona
                          {"title", "Frame cost against resolution (roughness 0.5)"},
                          {"xlabel", "megapixels"},
                          {"ylabel", "ms per frame"},
-                         {"series", series}},
+                         {"series", series},
+                         {"bands", bands}},
                         "resolution_cost"),
-              "Median frame time against the number of pixels");
+              "Median frame time against the number of pixels, shaded over its 95% interval");
   for (const char* res : {"640x360", "1280x720", "1920x1080"}) {
     std::vector<HtmlTable::Cell> row = {{res, ""}};
     for (const auto& x : m) {
       if (!x) continue;
-      const auto it = x->cells.find({"all", "0.50", res});
-      const double ms = it == x->cells.end() ? NAN : it->second;
-      row.push_back({format(ms), ""});
+      const bench::MedianInterval cost =
+          bench::frameMs(*x->runs, std::string("Frame/all/r0.50/") + res);
+      const double ms = cost.median;
+      row.push_back({std::isfinite(ms) ? bench::describeMs(cost) : "-", ""});
       row.push_back({format(pixelsOf(res) / 1e3 / ms), ""});
     }
     t.add(row);

@@ -70,6 +70,8 @@ target_compile_definitions(bench_compare_test PRIVATE
 add_dependencies(bench_compare_test tiny_benchmark)
 pbrcheck_test(paired_ratio_test paired_ratio_test.cpp)
 target_link_libraries(paired_ratio_test PRIVATE pbrcheck_benchcompare)
+pbrcheck_test(median_interval_test median_interval_test.cpp)
+target_link_libraries(median_interval_test PRIVATE pbrcheck_benchcompare)
 pbrcheck_test(change_points_test change_points_test.cpp)
 target_link_libraries(change_points_test PRIVATE pbrcheck_history)
 pbrcheck_test(history_store_test history_store_test.cpp)
@@ -108,12 +110,14 @@ pbrcheck_test(report_browser_test report_browser_test.cpp)
 add_dependencies(report_browser_test pbrcheck)
 pbrcheck_test(watchdog_test watchdog_test.cpp)
 add_dependencies(watchdog_test pbrcheck)
+pbrcheck_test(history_cli_test history_cli_test.cpp)
+add_dependencies(history_cli_test pbrcheck)
 
 # The unit tests: no GPU, no EGL context, no pbrcheck binary (ctest -L unit; what CI runs under
 # AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test
     white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test chi2_test
-    scene_test mesh_test textures_test bench_compare_test paired_ratio_test change_points_test
+    scene_test mesh_test textures_test bench_compare_test paired_ratio_test median_interval_test change_points_test
     history_store_test history_command_test dfg_test cubemap_test irradiance_test
     environment_test image_io_test progress_test stage_test result_json_test brdf_terms_test
     brdf_mapping_test)

@@ -45,6 +45,7 @@ class SideRenderers {
     ro.bake.irradiance_source_size = std::min(ro.bake.irradiance_source_size, bake_size_);
     ro.bake.irradiance_size = std::min(ro.bake.irradiance_size, std::max(1, bake_size_ / 2));
     ro.overrides = side_.overrides;
+    ro.bake_with_overrides = side_.kind != "mapping file";
     return std::make_unique<render::Renderer>(matrixScene(c.segments), ro);
   }
   static render::Renderer& prepared(render::Renderer& r, const FrameCase& c) {

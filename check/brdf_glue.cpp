@@ -259,7 +259,8 @@ std::string prologue(const BrdfMapping& m) {
 
 BrdfUnderTest mappedBrdf(const BrdfMapping& m, const ref::BrdfModel& model) {
   GlueWriter w(m);
-  w.code(prologue(m));
+  // Guarded as brdf/brdf.glsl is: the frame's shaders include it through two files.
+  w.code("#ifndef PBRCHECK_BRDF_GLSL\n#define PBRCHECK_BRDF_GLSL\n" + prologue(m));
   BrdfUnderTest b{m.shader.string(),
                   m.shader_text,
                   std::filesystem::absolute(m.shader).parent_path(),
@@ -278,7 +279,7 @@ BrdfUnderTest mappedBrdf(const BrdfMapping& m, const ref::BrdfModel& model) {
              standardDiffuse(model));
   entryPoint(w, m, "attenuation", "float pointLightAttenuation(float distance, float range)", "",
              standardAttenuation(model));
-  w.code(kComposition);
+  w.code(std::string(kComposition) + "\n#endif  // PBRCHECK_BRDF_GLSL\n");
   b.after = w.take();
   return b;
 }

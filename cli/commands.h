@@ -79,7 +79,7 @@ int runRender(const RenderOptions& options);
 struct BenchOptions {
   GpuOptions gpu;
   std::string filter;
-  bool quick = false;  // --quick: the map cases at r0.50 640x360 and every map at each resolution
+  bool quick = false;   // --quick: the map cases at r0.50 640x360 and every map at each resolution
   int repetitions = 6;  // the fewest with a 95% interval of the median
   double min_time = 0.1;
   std::string out, baseline;
@@ -106,6 +106,7 @@ int runDevices(const DevicesOptions& options);
 struct ReportOptions {
   std::vector<std::string> results;
   std::string out;
+  std::string store, filter;  // --store sqlite:PATH (the History section), --filter RE
   bool quiet = false;
 };
 void addReportCommand(CLI::App& app, ReportOptions& options);

@@ -12,21 +12,6 @@
 #include "reports/html_report.h"
 
 namespace pbrcheck::cli {
-namespace {
-
-// --store and --filter. Their place is ReportOptions (cli/commands.h), which the bench --ab work
-// holds open at the moment; until they move there they live here: main.cpp makes one report
-// subcommand, so one of these per process.
-struct ReportHistoryOptions {
-  std::string store, filter;
-};
-ReportHistoryOptions& historyOptions() {
-  static ReportHistoryOptions options;
-  return options;
-}
-
-}  // namespace
-
 void addReportCommand(CLI::App& app, ReportOptions& o) {
   CLI::App* sub = app.add_subcommand(
       "report",
@@ -37,10 +22,10 @@ void addReportCommand(CLI::App& app, ReportOptions& o) {
                   "One result set, or two to compare: a folder of results or a result file "
                   "(none with --store: a page of the history alone)")
       ->expected(0, 2);
-  sub->add_option("--store", historyOptions().store,
+  sub->add_option("--store", o.store,
                   "A history store (sqlite:PATH, bench --store): a History section, each series' "
                   "trend with its interval and change points");
-  sub->add_option("--filter", historyOptions().filter,
+  sub->add_option("--filter", o.filter,
                   "Series of the store to show (a POSIX extended regular expression, as bench "
                   "--filter)")
       ->needs("--store");
@@ -51,12 +36,11 @@ void addReportCommand(CLI::App& app, ReportOptions& o) {
 
 int runReport(const ReportOptions& o) {
   std::vector<reports::ResultSet> sets;
-  const ReportHistoryOptions& h = historyOptions();
-  if (o.results.empty() && h.store.empty())
+  if (o.results.empty() && o.store.empty())
     throw InputError("report: give one result set, or two to compare (A, then B), or --store");
   for (const auto& r : o.results) sets.push_back(reports::loadResultSet(r));
   std::optional<reports::HistoryInput> history;
-  if (!h.store.empty()) history = reports::loadHistory(h.store, h.filter);
+  if (!o.store.empty()) history = reports::loadHistory(o.store, o.filter);
   reports::ReportOutcome outcome;
   try {
     outcome = reports::writeReport(sets, o.out, history);

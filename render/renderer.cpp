@@ -297,7 +297,8 @@ struct Renderer::Impl {
   GLuint empty_vao = 0;
   Target target;
 
-  explicit Impl(const RendererOptions& o) : baker(o.bake, o.overrides) {
+  explicit Impl(const RendererOptions& o)
+      : baker(o.bake, o.bake_with_overrides ? o.overrides : gpu::IncludeOptions{}) {
     for (const auto& [name, file] : o.overrides.overrides)
       shaders += (shaders.empty() ? "" : ", ") + file.display_name + " (for " + name + ")";
     if (shaders.empty()) shaders = "render/shaders/frame.frag";

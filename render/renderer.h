@@ -51,6 +51,9 @@ struct DrawInfo {
 struct RendererOptions {
   ibl::BakeParams bake;           // the environment's bake
   gpu::IncludeOptions overrides;  // stand-ins for shader files (mutants, slowed shaders)
+  // Whether the bake's shaders take the stand-ins too; a mapped BRDF (check/brdf_mapping.h)
+  // defines the contract the frame needs, not the helpers the DFG bake includes.
+  bool bake_with_overrides = true;
 };
 
 struct Frame {

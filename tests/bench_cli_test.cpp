@@ -53,12 +53,15 @@ TEST_F(BenchCli, WritesGoogleBenchmarkJsonAndComparesWithABaseline) {
   const auto j = nlohmann::json::parse(test::slurp(path("base.json")));
   int repetitions = 0;
   for (const auto& b : j["benchmarks"])
-    if (b["run_type"] == "iteration") {
+    if (b["run_type"] == "iteration" && b["name"].get<std::string>().rfind("Frame/", 0) == 0) {
       ++repetitions;
       EXPECT_GT(b["real_time"].get<double>(), 0.0);
       EXPECT_TRUE(b.contains("mpix_per_s") && b.contains("fps") && b.contains("gl_timer_ms"));
     }
   EXPECT_EQ(repetitions, 6);
+  for (const auto& b : j["benchmarks"])  // the median's interval as two more aggregates
+    if (b["name"] == "Frame/all/r0.50/640x360/manual_time_ci_low") ++repetitions;
+  EXPECT_EQ(repetitions, 7) << "a _ci_low aggregate";
   EXPECT_TRUE(j["context"].contains("LP_NUM_THREADS"));
   EXPECT_TRUE(j["context"].contains("gl_renderer"));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1)
@@ -95,7 +98,7 @@ TEST_F(BenchCli, AbFlagsASlowedShaderAndPassesAnUnchangedCopy) {
 
   // A shader folder laid out like the project's, its pixel_color.glsl slowed.
   fs::create_directories(dir_ / "slow/ibl");
-  fs::copy_file(slowedShader(500), dir_ / "slow/ibl/pixel_color.glsl");
+  fs::copy_file(slowedShader(150), dir_ / "slow/ibl/pixel_color.glsl");
   const auto slow = runPbrcheck("bench" + ab + shipped + " " + path("slow"));
   EXPECT_EQ(slow.exit_code, 1) << slow.out << slow.err;
   EXPECT_NE(slow.out.find("REGRESSION"), std::string::npos) << slow.out;

@@ -221,6 +221,7 @@ AbCaseResult runCase(const FrameCase& c, SideRenderers& ra, SideRenderers& rb, C
   std::FILE* trace = std::getenv("PBRCHECK_AB_TRACE")
                          ? std::fopen(std::getenv("PBRCHECK_AB_TRACE"), "w")
                          : nullptr;
+  double last_elapsed = 0.0;
   for (int timed = 1;; ++timed) {
     Pair p{rng() % as.size(), rng() % bs.size(), {}, {}};
     const bool a_first = (rng() & 1u) != 0;
@@ -246,7 +247,10 @@ AbCaseResult runCase(const FrameCase& c, SideRenderers& ra, SideRenderers& rb, C
         break;
       }
     }
-    if (elapsed >= budget_s && n >= 6) {
+    // Stop before the next pair would overrun the budget (a pair lasts about as long as the last).
+    const double pair_s = elapsed - last_elapsed;
+    last_elapsed = elapsed;
+    if (elapsed + pair_s >= budget_s && n >= 6) {
       result.stop = AbStop::kTimeBudget;
       break;
     }

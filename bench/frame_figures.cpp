@@ -94,6 +94,7 @@ std::string describeRatio(const RatioFigure& r) {
     std::snprintf(s, sizeof s, "%.3f [too few repetitions]", r.estimate);
     return s;
   }
+  if (r.low == 1.0 && r.high == 1.0) return "1 (the reference)";  // a benchmark over itself
   std::snprintf(s, sizeof s, "%.3f [%.3f, %.3f]%s", r.estimate, r.low, r.high,
                 r.indistinguishable() ? " (not distinguishable from 1)" : "");
   return s;

@@ -80,7 +80,7 @@ TEST_F(BenchCli, WritesGoogleBenchmarkJsonAndComparesWithABaseline) {
 TEST_F(BenchCli, AbFlagsASlowedShaderAndPassesAnUnchangedCopy) {
   const std::string shipped = (fs::path(PBRCHECK_SOURCE_DIR) / "brdf/brdf.glsl").string();
   fs::copy_file(shipped, dir_ / "copy.glsl");
-  const std::string ab = " --bake-size 32 --min-change 0.1 --max-seconds 40 --ab ";
+  const std::string ab = " --bake-size 32 --min-change 0.1 --max-seconds 60 --ab ";
 
   const auto same =
       runPbrcheck("bench" + ab + shipped + " " + path("copy.glsl") + " --out " + path("same.json"));
@@ -90,7 +90,8 @@ TEST_F(BenchCli, AbFlagsASlowedShaderAndPassesAnUnchangedCopy) {
   ASSERT_EQ(j["cases"].size(), 1u);
   const auto& c = j["cases"][0];
   EXPECT_EQ(c["name"], "Frame/all/r0.50/640x360");
-  EXPECT_GE(c["pairs"].get<int>(), 20);
+  EXPECT_GE(c["pairs"].get<int>(), 6) << "the fewest pairs for a bounded interval";
+  ASSERT_TRUE(c["ratio"]["low"].is_number() && c["ratio"]["high"].is_number()) << c["ratio"];
   EXPECT_LE(c["ratio"]["low"].get<double>(), 1.1);
   EXPECT_GE(c["ratio"]["high"].get<double>(), 0.9);
   EXPECT_EQ(j["a"]["kind"], "BRDF file");

@@ -99,12 +99,12 @@ void frame(benchmark::State& state, render::Renderer& r, int w, int h) {
 double ciLow(const std::vector<double>& v) { return medianInterval(v).low; }
 double ciHigh(const std::vector<double>& v) { return medianInterval(v).high; }
 
-void registerFrame(const std::string& name, std::function<void(benchmark::State&)> body) {
-  benchmark::RegisterBenchmark(name.c_str(), std::move(body))
-      ->UseManualTime()
-      ->Unit(benchmark::kMillisecond)
-      ->ComputeStatistics("ci_low", ciLow)
-      ->ComputeStatistics("ci_high", ciHigh);
+void registerFrame(const std::string& name, std::function<void(benchmark::State&)> body,
+                   bool median_interval) {
+  auto* b = benchmark::RegisterBenchmark(name.c_str(), std::move(body))
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond);
+  if (median_interval) b->ComputeStatistics("ci_low", ciLow)->ComputeStatistics("ci_high", ciHigh);
 }
 
 std::string resolution(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
@@ -138,26 +138,32 @@ std::vector<FrameCase> frameCases() {
 std::string registerFrameBenchmarks(const FrameBenchOptions& o) {
   // The matrix, then cost against triangles: the sphere's tessellation, every map, 1280 x 720.
   for (const FrameCase& c : frameCases())
-    registerFrame(c.name, [=](benchmark::State& state) {
-      if (c.segments > 0) {
-        frame(state,
-              rendererFor("segments" + std::to_string(c.segments), matrixScene(c.segments), o),
-              c.width, c.height);
-        return;
-      }
-      render::Renderer& r = rendererFor("matrix", matrixScene(), o);
-      r.setMaterialOverride(c.roughness, c.maps);
-      frame(state, r, c.width, c.height);
-      r.setMaterialOverride(std::nullopt, std::nullopt);
-    });
+    registerFrame(
+        c.name,
+        [=](benchmark::State& state) {
+          if (c.segments > 0) {
+            frame(state,
+                  rendererFor("segments" + std::to_string(c.segments), matrixScene(c.segments), o),
+                  c.width, c.height);
+            return;
+          }
+          render::Renderer& r = rendererFor("matrix", matrixScene(), o);
+          r.setMaterialOverride(c.roughness, c.maps);
+          frame(state, r, c.width, c.height);
+          r.setMaterialOverride(std::nullopt, std::nullopt);
+        },
+        o.median_interval);
   if (!o.lab_scene) return "lab scene: left out";
   const auto lab_file = gpu::shaderRoot() / "scenes/lab.json";
   try {
     const scene::Scene lab = scene::loadScene(lab_file);
     for (const auto& [w, h] : kResolutions)
-      registerFrame("Frame/lab/" + resolution(w, h), [=, w = w, h = h](benchmark::State& state) {
-        frame(state, rendererFor("lab", lab, o), w, h);
-      });
+      registerFrame(
+          "Frame/lab/" + resolution(w, h),
+          [=, w = w, h = h](benchmark::State& state) {
+            frame(state, rendererFor("lab", lab, o), w, h);
+          },
+          o.median_interval);
     return "lab scene: " + lab_file.string();
   } catch (const InputError& e) {
     return std::string("lab scene: left out (") + e.what() + ")";

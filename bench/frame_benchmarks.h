@@ -23,6 +23,9 @@ struct FrameBenchOptions {
   int bake_size = 256;
   gpu::IncludeOptions overrides;  // shader stand-ins (a slowed shader, a variant of one's own)
   bool lab_scene = true;          // when the shared assets have it
+  // The median's 95% interval as the aggregates _ci_low and _ci_high: 6 repetitions or more (with
+  // fewer it has no bound, and Google Benchmark would write NaN, which is not JSON).
+  bool median_interval = false;
 };
 
 // One case of the matrix or of the tessellation sweep, as `bench --ab` times it outside Google

@@ -230,6 +230,7 @@ int runBench(const BenchOptions& given) {
   if (!o.store.empty()) store = bench::HistoryStore::open(o.store);
   bench::FrameBenchOptions options;
   options.bake_size = o.bake_size;
+  options.median_interval = o.repetitions >= 6;
   options.overrides = shaderOverrides(o.shaders);
   options.lab_scene = !o.no_lab;
   const RunFile file(o.out);
@@ -256,6 +257,14 @@ int runBench(const BenchOptions& given) {
   benchmark::Initialize(&argc, argv.data());
 
   auto ctx = gpu::Context::create({.device = o.gpu.device});
+  // The benchmarks' renderers go before the context, on every path (a shader that does not
+  // compile throws out of a benchmark).
+  struct Release {
+    ~Release() {
+      bench::releaseFrameBenchmarks();
+      bench::releaseCalibrationBenchmarks();
+    }
+  } release;
   const std::string lab = bench::registerFrameBenchmarks(options);
   bench::registerCalibrationBenchmarks(o.bake_size);
   bench::addFrameBenchContext(ctx->info(), options);
@@ -275,8 +284,6 @@ int runBench(const BenchOptions& given) {
   ProgressReporter reporter(bar);
   const size_t ran = benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
-  bench::releaseFrameBenchmarks();
-  bench::releaseCalibrationBenchmarks();
   if (ran <= 2 && !o.filter.empty())
     throw InputError("--filter " + o.filter + ": no benchmark matches (see pbrcheck bench --list)");
   if (o.list) return kExitPass;

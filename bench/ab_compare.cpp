@@ -118,19 +118,32 @@ RatioInterval ratioOf(const std::vector<Pair>& pairs, Clock clock, double confid
   return pairedRatio(timesOf(pairs, clock, false), timesOf(pairs, clock, true), confidence);
 }
 
-// A renderer whose pairs run apart from the others' (the median log ratio of its pairs more than
-// kApart from that of all other pairs, over at least 5 of its pairs) drew a bad place in memory
-// (docs/BENCHMARKS.md, "Renderers"): its index, or -1. `b_side` picks whose renderers.
+// A renderer that drew a bad place in memory runs slower than its twins for its whole life
+// (docs/BENCHMARKS.md, "Renderers"); a bad place only adds time, so the fastest twin is the
+// truest. The slowest renderer of a side (by the median log ratio of its pairs: the lowest for A,
+// the highest for B) is a stray when it is more than kApart from the fastest, each over at least 5
+// pairs: its index, or -1. Slow twins in the majority are found one by one.
 constexpr double kApart = 0.04;
 int strayInstance(const std::vector<Pair>& pairs, size_t instances, Clock clock, bool b_side) {
+  std::vector<double> m(instances, NAN);
   for (size_t i = 0; i < instances; ++i) {
-    std::vector<double> own, others;
+    std::vector<double> own;
     for (const Pair& p : pairs)
-      ((b_side ? p.ib : p.ia) == i ? own : others).push_back(std::log(p.b[clock] / p.a[clock]));
-    if (own.size() < 5 || others.size() < 5) continue;
-    if (std::abs(median(own) - median(others)) > kApart) return static_cast<int>(i);
+      if ((b_side ? p.ib : p.ia) == i) own.push_back(std::log(p.b[clock] / p.a[clock]));
+    if (own.size() >= 5) m[i] = median(own);
   }
-  return -1;
+  int slowest = -1, fastest = -1;
+  for (size_t i = 0; i < instances; ++i) {
+    if (!std::isfinite(m[i])) continue;
+    // A slower A lowers b / a; a slower B raises it.
+    const double slowness = b_side ? m[i] : -m[i];
+    if (slowest < 0 || slowness > (b_side ? m[size_t(slowest)] : -m[size_t(slowest)]))
+      slowest = static_cast<int>(i);
+    if (fastest < 0 || slowness < (b_side ? m[size_t(fastest)] : -m[size_t(fastest)]))
+      fastest = static_cast<int>(i);
+  }
+  if (slowest < 0 || slowest == fastest) return -1;
+  return std::abs(m[size_t(slowest)] - m[size_t(fastest)]) > kApart ? slowest : -1;
 }
 
 // Whether more pairs could change the verdict: the interval lies wholly above 1 + m, wholly

@@ -40,11 +40,7 @@ class SideRenderers {
 
  private:
   std::unique_ptr<render::Renderer> make(const FrameCase& c) const {
-    render::RendererOptions ro;
-    ro.bake.size = bake_size_;
-    ro.bake.irradiance_source_size = std::min(ro.bake.irradiance_source_size, bake_size_);
-    ro.bake.irradiance_size = std::min(ro.bake.irradiance_size, std::max(1, bake_size_ / 2));
-    ro.overrides = side_.overrides;
+    render::RendererOptions ro = frameRendererOptions(bake_size_, side_.overrides);
     ro.bake_with_overrides = side_.kind != "mapping file";
     return std::make_unique<render::Renderer>(matrixScene(c.segments), ro);
   }

@@ -58,12 +58,9 @@ render::Renderer& rendererFor(const std::string& key, const scene::Scene& s,
   auto& all = renderers();
   auto it = all.find(key);
   if (it == all.end()) {
-    render::RendererOptions ro;
-    ro.bake.size = o.bake_size;
-    ro.bake.irradiance_source_size = std::min(ro.bake.irradiance_source_size, o.bake_size);
-    ro.bake.irradiance_size = std::min(ro.bake.irradiance_size, std::max(1, o.bake_size / 2));
-    ro.overrides = o.overrides;
-    it = all.emplace(key, std::make_unique<render::Renderer>(s, ro)).first;
+    it = all.emplace(key, std::make_unique<render::Renderer>(
+                              s, frameRendererOptions(o.bake_size, o.overrides)))
+             .first;
   }
   return *it->second;
 }
@@ -110,6 +107,15 @@ void registerFrame(const std::string& name, std::function<void(benchmark::State&
 std::string resolution(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 }  // namespace
+
+render::RendererOptions frameRendererOptions(int bake_size, const gpu::IncludeOptions& overrides) {
+  render::RendererOptions ro;
+  ro.bake.size = bake_size;
+  ro.bake.irradiance_source_size = std::min(ro.bake.irradiance_source_size, bake_size);
+  ro.bake.irradiance_size = std::min(ro.bake.irradiance_size, std::max(1, bake_size / 2));
+  ro.overrides = overrides;
+  return ro;
+}
 
 scene::Scene matrixScene(int segments) {
   scene::Scene s = scene::defaultScene({"entities.sphere.material.maps.emissive=true",

@@ -15,6 +15,7 @@
 #include "bench/compare.h"
 #include "gpu/context.h"
 #include "gpu/shader_source.h"
+#include "render/renderer.h"
 #include "scene/scene.h"
 
 namespace pbrcheck::bench {
@@ -43,6 +44,10 @@ std::vector<FrameCase> frameCases();
 // The matrix's scene: the default sphere with every map, the procedural emissive and opacity ones
 // too; with `segments` > 0 the sphere tessellated so.
 scene::Scene matrixScene(int segments = 0);
+
+// A benchmark renderer's options: the bake at `bake_size` (its irradiance source and target no
+// larger), the shader stand-ins.
+render::RendererOptions frameRendererOptions(int bake_size, const gpu::IncludeOptions& overrides);
 
 // Registers every benchmark; the GL context must exist and outlive the run. Returns a line about
 // the lab's scene (registered, or why not).

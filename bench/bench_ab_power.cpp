@@ -2,8 +2,8 @@
 // mode. The program loads both cores with `stress-ng --cpu 2` (started here, stopped by its
 // process group at the end), then times at 640x360 (Frame/all/r0.50/640x360):
 //   A/A   the shipped shader against itself, `trials` times: a flagged change is a false alarm;
-//   A/B   against a copy slowed by a calibrated +5% a frame (a loop in ibl/pixel_color.glsl whose
-//         length is fitted under the load): a REGRESSION is a detection.
+//   A/B   against a copy slowed by a calibrated +5% a frame (the point light evaluated again a
+//         number of times fitted under the load): a REGRESSION is a detection.
 // The stored-baseline mode does the same against a baseline of A recorded before the load (the
 // Mann-Whitney U rule of bench --baseline over 6 repetitions of 0.1 s, at the same minimum
 // change). Figures are Google Benchmark counters of one iteration.
@@ -13,10 +13,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "bench/ab_compare.h"
 #include "bench/compare.h"
@@ -61,17 +63,28 @@ class StressNg {
 
 AbSide shipped(const std::string& label) { return {label, "BRDF file", {}, {}}; }
 
-// ibl/pixel_color.glsl with `iterations` transcendental steps a pixel, kept from the compiler.
-AbSide slowed(int iterations) {
+// ibl/pixel_color.glsl with the point light evaluated `lights` more times a pixel (shadePointLight,
+// brdf/brdf.glsl, with the light moved by i·10⁻³ so that no two evaluations are the same), kept
+// from the compiler: the frame's own BRDF again, about +4.8% of a frame a light here. Three
+// slowdowns that did not work: a loop of sin (its share of a frame moved from +1.8% to +14.8% over
+// a run under load); a share of the sphere shaded twice behind a branch (llvmpipe runs both sides
+// of a branch under an execution mask, so the cost was +13% whatever the share); a loop of the
+// specular D·V (LLVM's code for it changed with the count: 4 cost +1.6%, 8 +10.6%, 13 +2.1%).
+AbSide slowed(int lights) {
   std::string text = readTextFile(gpu::shaderRoot() / "ibl/pixel_color.glsl");
   const std::string at = "  c.color = combineLighting(c.direct, c.ibl, mat);";
   const size_t where = text.find(at);
   if (where == std::string::npos) throw std::runtime_error("ibl/pixel_color.glsl changed");
   text.replace(where, at.size(),
-               at + "\n  vec3 slow = P;\n  for (int i = 0; i < " + std::to_string(iterations) +
-                   "; ++i) slow = sin(slow * 1.7 + vec3(float(i)));\n"
+               at + "\n  vec3 slow = vec3(0.0);\n  for (int i = 1; i <= " + std::to_string(lights) +
+                   "; ++i) {\n    PointLight moved = light;\n"
+                   "    moved.position += vec3(float(i) * 1e-3);\n"
+                   "    slow += shadePointLight(P, N, V, mat, moved);\n  }\n"
                    "  c.color.rgb += slow * 1e-20;");
-  AbSide s{"slowed x" + std::to_string(iterations), "shader folder", {"ibl/pixel_color.glsl"}, {}};
+  AbSide s{"slowed (" + std::to_string(lights) + " more lights)",
+           "shader folder",
+           {"ibl/pixel_color.glsl"},
+           {}};
   s.overrides.overrides["ibl/pixel_color.glsl"] = {"slowed pixel_color.glsl", text,
                                                    gpu::shaderRoot() / "ibl"};
   return s;
@@ -93,13 +106,14 @@ AbResult compare(const AbSide& a, const AbSide& b, const gpu::GpuInfo& gpu, uint
   return runAb(a, b, {theCase()}, gpu, o, util::silentProgress());
 }
 
-// The loop length that slows a frame by +5%: the cost is linear in it; fitted from a long run of
-// 64 iterations under the load.
+// The number of extra lights closest to +5% a frame, from the cost of two measured under the load
+// the comparisons run under (at least one: a light costs about 5% here).
 int calibrateFivePercent(const gpu::GpuInfo& gpu) {
-  const double r64 = compare(shipped("A"), slowed(64), gpu, 1, 30.0).cases[0].ratio.estimate;
-  const int n = std::max(1, static_cast<int>(std::lround(64.0 * 0.05 / (r64 - 1.0))));
-  std::printf("calibration: 64 iterations cost x%.4f; +5%% is %d iterations\n", r64, n);
-  return n;
+  const double r = compare(shipped("A"), slowed(2), gpu, 1, 30.0).cases[0].ratio.estimate;
+  const double per_light = std::max(r - 1.0, 1e-3) / 2.0;
+  const int lights = std::clamp(static_cast<int>(std::lround(0.05 / per_light)), 1, 256);
+  std::printf("calibration: 2 more lights cost x%.4f; +5%% is %d\n", r, lights);
+  return lights;
 }
 
 // The stored-baseline mode: 6 repetitions of 0.1 s of one side alone, as bench --baseline.
@@ -145,11 +159,12 @@ void AbPower(benchmark::State& state) {
       return;
     }
     // Calibrated under the load the comparisons run under.
-    const int iterations = calibrateFivePercent(gpu);
-    const AbSide a = shipped("A"), a2 = shipped("A'"), b = slowed(iterations);
+    const int lights = calibrateFivePercent(gpu);
+    const AbSide a = shipped("A"), a2 = shipped("A'"), b = slowed(lights);
     int aa_alarms = 0, ab_hits = 0, base_alarms = 0, base_hits = 0;
     double aa_s = 0.0, ab_s = 0.0, worst_s = 0.0;
     int replaced = 0;
+    std::vector<double> ab_ratios;  // the slowdown as each A/B run measured it
     for (int t = 0; t < g_trials; ++t) {
       const AbResult aa = compare(a, a2, gpu, 100 + t);
       const AbResult ab = compare(a, b, gpu, 200 + t);
@@ -157,6 +172,7 @@ void AbPower(benchmark::State& state) {
       ab_hits += ab.cases[0].verdict == Change::kRegression;
       aa_s += aa.cases[0].seconds;
       ab_s += ab.cases[0].seconds;
+      ab_ratios.push_back(ab.cases[0].ratio.estimate);
       worst_s = std::max({worst_s, aa.cases[0].seconds, ab.cases[0].seconds});
       replaced += aa.cases[0].replaced + ab.cases[0].replaced;
       bool regression = false;
@@ -180,8 +196,12 @@ void AbPower(benchmark::State& state) {
     state.counters["ab_worst_s"] = worst_s;
     state.counters["baseline_aa_false_alarms"] = base_alarms;
     state.counters["baseline_detections_5pct"] = base_hits;
-    state.counters["slowdown_iterations"] = iterations;
+    state.counters["slowdown_lights"] = lights;
     state.counters["replaced_renderers"] = replaced;
+    std::sort(ab_ratios.begin(), ab_ratios.end());
+    state.counters["ab_slowdown_median"] = ab_ratios[ab_ratios.size() / 2];
+    state.counters["ab_slowdown_min"] = ab_ratios.front();
+    state.counters["ab_slowdown_max"] = ab_ratios.back();
   }
 }
 BENCHMARK(AbPower)->Iterations(1)->Unit(benchmark::kSecond);

@@ -79,7 +79,8 @@ pbrcheck_library(pbrcheck_reference reference/brdf_model.cpp reference/cubemap.c
 target_link_libraries(pbrcheck_reference PUBLIC glm::glm Boost::headers TBB::tbb)
 
 # io/: errors, files written atomically, strict JSON.
-pbrcheck_library(pbrcheck_io io/files.cpp io/json_reader.cpp io/image_io.cpp)
+pbrcheck_library(pbrcheck_io io/files.cpp io/json_reader.cpp io/image_io.cpp io/output_set.cpp
+                 io/exit_cleanup.cpp)
 target_link_libraries(pbrcheck_io PUBLIC nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 
 # scene/: scene files, --set overrides, the built-in default scene, meshes (UV sphere, glTF through
@@ -90,7 +91,8 @@ target_compile_definitions(pbrcheck_scene PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_S
 
 # gpu/: headless OpenGL 4.5 through EGL, shaders with #include.
 pbrcheck_library(pbrcheck_gpu gpu/context.cpp gpu/shader_source.cpp gpu/program.cpp
-                 gpu/shader_library.cpp gpu/watchdog.cpp gpu/gl_faults.cpp)
+                 gpu/shader_library.cpp gpu/watchdog.cpp gpu/gl_faults.cpp
+                 gpu/macro_expansion.cpp)
 target_link_libraries(pbrcheck_gpu PUBLIC PkgConfig::EPOXY pbrcheck_io)
 target_compile_definitions(pbrcheck_gpu PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -226,6 +226,15 @@ std::map<std::string, BenchmarkRuns> readBenchmarkJson(const std::filesystem::pa
   return parseBenchmarkJson(readTextFile(file), file.string());
 }
 
+std::map<std::string, std::string> readBenchmarkContext(const std::filesystem::path& file) {
+  const nlohmann::json json = parseJson(readTextFile(file), file.string());
+  std::map<std::string, std::string> context;
+  if (json.is_object() && json.contains("context") && json["context"].is_object())
+    for (const auto& [key, value] : json["context"].items())
+      if (value.is_string()) context[key] = value.get<std::string>();
+  return context;
+}
+
 // Mann and Whitney 1947: U1 = R1 - m (m + 1) / 2 counts the pairs (a_i, b_j) with a_i > b_j (a tie
 // counting 1/2), U2 = m n - U1, and the two-sided test looks at the larger of the two, which makes
 // it symmetric in a and b.

@@ -23,6 +23,9 @@ struct BenchmarkRuns {
 std::map<std::string, BenchmarkRuns> readBenchmarkJson(const std::filesystem::path& file);
 std::map<std::string, BenchmarkRuns> parseBenchmarkJson(const std::string& text,
                                                         const std::string& file_name);
+// The run's "context" (Google Benchmark's, with pbrcheck's own keys such as "bake_size"): the
+// string values only.
+std::map<std::string, std::string> readBenchmarkContext(const std::filesystem::path& file);
 
 // The median of the values (the mean of the two middle ones for an even count); NaN for none.
 double median(std::vector<double> values);

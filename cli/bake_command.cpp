@@ -9,6 +9,7 @@
 #include "ibl/bake.h"
 #include "ibl/environments.h"
 #include "io/error.h"
+#include "io/output_set.h"
 #include "reports/result_files.h"
 #include "util/stopwatch.h"
 
@@ -80,7 +81,7 @@ int runBake(const BakeOptions& o) {
     throw InputError("--dfg-form " + o.dfg_form + ": expected single or multiscatter");
   if (const auto problem = p.validate(); !problem.empty()) throw InputError("bake: " + problem);
 
-  reports::checkOutputFolder(o.output, "-o");
+  OutputSet set(o.output, "-o", "pbrcheck bake");         // checked before any work
   const Image env = ibl::loadEnvironment(o.environment);  // input errors before the GPU
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
   if (!o.quiet)
@@ -100,7 +101,8 @@ int runBake(const BakeOptions& o) {
       check::currentProvenance(ctx->info()),
       {check::bakeResult(result, o.environment, env, o.float32, clock.seconds())},
       ctx->takeDebugMessages()};
-  const auto files = reports::writeResultFolder(o.output, doc, "bake.json");
+  const auto files = reports::writeResultFolder(set.staging(), doc, "bake.json");
+  set.commit();
   if (!o.quiet) {
     std::printf("Bake: %.0f ms on the GPU (", result.total_ms);
     for (size_t i = 0; i < result.timings.size(); ++i)
@@ -108,7 +110,7 @@ int runBake(const BakeOptions& o) {
                   result.timings[i].ms);
     std::printf(" ms)\n");
   }
-  for (const auto& f : files) std::cout << f.string() << "\n";
+  for (const auto& f : files) std::cout << set.committed(f).string() << "\n";
   return kExitPass;
 }
 

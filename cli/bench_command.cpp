@@ -23,6 +23,7 @@
 #include "cli/progress.h"
 #include "gpu/context.h"
 #include "io/error.h"
+#include "io/exit_cleanup.h"
 #include "io/files.h"
 
 namespace pbrcheck::cli {
@@ -32,9 +33,11 @@ namespace fs = std::filesystem;
 
 // Google Benchmark writes the run's JSON as it goes, to a temporary file of the system's temporary
 // folder; once complete it is copied to its destination atomically (io/files.h), so that a run
-// killed at any moment leaves the previous file (a baseline) as it was and nothing beside it.
+// killed at any moment leaves the previous file (a baseline) as it was. The temporary file is
+// removed on every way out, a signal and the watchdog's exit included (io/exit_cleanup.h).
 struct RunFile {
   fs::path temp, destination;
+  std::optional<RemovedOnExit> removed;
   explicit RunFile(const std::string& out) {
     if (!out.empty()) {
       destination = fs::absolute(out);
@@ -42,12 +45,11 @@ struct RunFile {
       if (!fs::is_directory(destination.parent_path(), ec))
         throw InputError(out + ": cannot write --out: folder " +
                          destination.parent_path().string() + " does not exist");
+      if (fs::is_directory(destination, ec))
+        throw InputError(out + ": cannot write --out: it is a folder (--out names a file)");
     }
     temp = fs::temp_directory_path() / ("pbrcheck_bench_" + std::to_string(::getpid()) + ".json");
-  }
-  ~RunFile() {
-    std::error_code ec;
-    fs::remove(temp, ec);
+    removed.emplace(temp);
   }
   void keep() const {
     if (!destination.empty()) writeFileAtomic(destination, readTextFile(temp));
@@ -105,6 +107,17 @@ class ProgressReporter : public benchmark::BenchmarkReporter {
 // --quick: the cost of each map at one roughness and resolution, and of every map against pixels.
 constexpr const char* kQuickFilter = "Frame/[a-z]+/r0\\.50/640x360|Frame/all/r0\\.50/";
 
+// A baseline of frames baked at another size times other frames: refused before the run, naming
+// both settings (the resolution is part of each benchmark's name, so it is never compared across).
+void checkBaselineSettings(const BenchOptions& o) {
+  const auto context = bench::readBenchmarkContext(o.baseline);
+  const auto it = context.find("bake_size");
+  if (it != context.end() && it->second != std::to_string(o.bake_size))
+    throw InputError(o.baseline + ": the baseline was run with --bake-size " + it->second +
+                     ", this run with --bake-size " + std::to_string(o.bake_size) +
+                     ": its frames are not comparable (run with --bake-size " + it->second + ")");
+}
+
 // The run against a stored one: the machine's change first (the calibration), then the deltas.
 int compareWithBaseline(const BenchOptions& o,
                         const std::map<std::string, bench::BenchmarkRuns>& baseline,
@@ -133,6 +146,10 @@ int compareWithBaseline(const BenchOptions& o,
     regressions += d.regression ? 1 : 0;
     improvements += d.improvement ? 1 : 0;
   }
+  if (compared == 0)
+    throw InputError(o.baseline +
+                     ": no benchmark in common with this run (another --filter or resolution?): "
+                     "nothing was compared");
   // A machine that changed by more than the change asked for cannot tell it from the shader's.
   if (machine.known && machine.largest > compare.min_relative_change) {
     char figure[32];
@@ -225,7 +242,10 @@ int runBench(const BenchOptions& given) {
   // Every input is checked before the GPU is touched.
   if (!o.filter.empty()) BenchFilter{o.filter};
   std::map<std::string, bench::BenchmarkRuns> baseline;
-  if (!o.baseline.empty()) baseline = bench::readBenchmarkJson(o.baseline);
+  if (!o.baseline.empty()) {
+    baseline = bench::readBenchmarkJson(o.baseline);
+    checkBaselineSettings(o);
+  }
   std::optional<bench::HistoryStore> store;
   if (!o.store.empty()) store = bench::HistoryStore::open(o.store);
   bench::FrameBenchOptions options;

@@ -13,15 +13,20 @@ void addGpuOptions(CLI::App& sub, GpuOptions& gpu) {
                  "Run on EGL device N (see `pbrcheck devices`) instead of Mesa's surfaceless "
                  "platform")
       ->check(CLI::NonNegativeNumber);
-  sub.add_option_function<double>(
-         "--shader-timeout",
-         [&gpu](double seconds) {
-           gpu.shader_timeout = seconds;
-           gpu::setShaderTimeout(seconds);
-         },
-         "Stop with exit code 2 when a wait for GPU work (a shader) lasts longer than this many "
-         "seconds (default $PBRCHECK_SHADER_TIMEOUT, else 120; 0: no limit)")
-      ->check(CLI::NonNegativeNumber);
+  // Parsed here, not by CLI11's NonNegativeNumber: NaN passes that check, and its message for a
+  // negative number prints the range up to DBL_MAX in full.
+  sub.add_option_function<std::string>(
+      "--shader-timeout",
+      [&gpu](const std::string& text) {
+        try {
+          gpu.shader_timeout = gpu::parseShaderTimeout(text, "--shader-timeout");
+        } catch (const InputError& e) {
+          throw CLI::ValidationError(e.what());
+        }
+        gpu::setShaderTimeout(*gpu.shader_timeout);
+      },
+      "Stop with exit code 2 when compiling a shader or a wait for GPU work lasts longer than "
+      "this many seconds (default $PBRCHECK_SHADER_TIMEOUT, else 120; 0 or inf: no limit)");
 }
 
 void addShaderOption(CLI::App& sub, std::vector<std::string>& shaders) {

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/history_command.h"
 #include "gpu/gl_faults.h"
+#include "gpu/watchdog.h"
 #include "io/error.h"
 #include "util/provenance.h"
 
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
     return kExitPass;
   }
   try {
+    gpu::shaderTimeout();  // a malformed $PBRCHECK_SHADER_TIMEOUT is refused before any work
     for (CLI::App* sub : app.get_subcommands()) {
       if (sub->get_name() == "validate") return cli::runValidate(validate);
       if (sub->get_name() == "bake") return cli::runBake(bake);

@@ -9,6 +9,7 @@
 #include "gpu/context.h"
 #include "io/error.h"
 #include "io/files.h"
+#include "io/output_set.h"
 #include "render/renderer.h"
 #include "reports/pixel_probe.h"
 #include "reports/result_files.h"
@@ -56,6 +57,11 @@ render::RendererOptions rendererOptions(const RenderOptions& o) {
   options.bake.irradiance_source_size = std::min(options.bake.irradiance_source_size, o.bake_size);
   options.bake.irradiance_size =
       std::min(options.bake.irradiance_size, std::max(1, o.bake_size / 2));
+  if (options.bake.levels > options.bake.sourceLevels())  // a size too small for the levels
+    throw InputError("--bake-size " + std::to_string(o.bake_size) + ": the renderer's " +
+                     std::to_string(options.bake.levels) +
+                     " prefiltered levels need a bake size of at least " +
+                     std::to_string(1 << (options.bake.levels - 1)));
   if (const auto problem = options.bake.validate(); !problem.empty())
     throw InputError("--bake-size " + std::to_string(o.bake_size) + ": " + problem);
   return options;
@@ -73,18 +79,6 @@ std::vector<std::pair<int, int>> probesOf(const RenderOptions& o, const scene::S
     probes.emplace_back(x, y);
   }
   return probes;
-}
-
-// The folder is made only once there is a frame to write into it: a failed render leaves nothing
-// behind. Its parent must exist now.
-void checkOutput(const std::string& output) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const auto parent = fs::absolute(output).parent_path();
-  if (fs::exists(output, ec) ? !fs::is_directory(output, ec) : !fs::is_directory(parent, ec))
-    throw InputError(output + ": cannot write the frame there: " +
-                     (fs::exists(output, ec) ? "not a folder"
-                                             : "folder " + parent.string() + " does not exist"));
 }
 
 // render --check: every pixel of the recorded frame against the reference, as check.json with
@@ -120,7 +114,7 @@ int runRender(const RenderOptions& o) {
       o.scene_file.empty() ? scene::defaultScene(sets) : scene::loadScene(o.scene_file, sets);
   const render::RendererOptions options = rendererOptions(o);
   const auto probes = probesOf(o, scene);
-  checkOutput(o.output);
+  OutputSet set(o.output, "-o", "pbrcheck render");  // checked before any work
 
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
   check::ResultDocument rendered{"pbrcheck render", check::currentProvenance(ctx->info()), {}, {}};
@@ -130,24 +124,25 @@ int runRender(const RenderOptions& o) {
   const render::Frame frame = renderer.render();
   rendered.stages.push_back(check::renderResult(frame, renderer));
   rendered.gl_messages = ctx->takeDebugMessages();
-  auto files = reports::writeResultFolder(o.output, rendered, "render.json");
+  auto files = reports::writeResultFolder(set.staging(), rendered, "render.json");
   int exit_code = kExitPass;
   if (o.check || !probes.empty()) {
     const render::Frame recorded = renderer.renderRecorded();
     check::ResultDocument checked = checkRendered(renderer, recorded, rendered.provenance);
     checked.gl_messages = ctx->takeDebugMessages();
-    const auto more = reports::writeResultFolder(o.output, checked, "check.json");
+    const auto more = reports::writeResultFolder(set.staging(), checked, "check.json");
     files.insert(files.end(), more.begin(), more.end());
     if (!o.quiet) reports::printStage(std::cout, checked.stages[0]);
     for (const auto& [x, y] : probes)
       reports::printPixelRecord(std::cout, recorded, renderer, x, y);
     if (!checked.pass()) exit_code = kExitCheckFailed;
   }
+  set.commit();  // the frame with its check, as one set
   if (!o.quiet)
     std::printf(
         "Frame %d x %d, %zu triangles: %.1f ms (wall time to glFinish, after a warm-up frame)\n",
         frame.width, frame.height, renderer.triangles(), frame.gpu_ms);
-  for (const auto& f : files) std::cout << f.string() << "\n";
+  for (const auto& f : files) std::cout << set.committed(f).string() << "\n";
   return exit_code;
 }
 

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "io/error.h"
+#include "io/output_set.h"
 #include "reports/html_report.h"
 
 namespace pbrcheck::cli {
@@ -29,12 +30,14 @@ void addReportCommand(CLI::App& app, ReportOptions& o) {
                   "Series of the store to show (a POSIX extended regular expression, as bench "
                   "--filter)")
       ->needs("--store");
-  sub->add_option("-o,--out", o.out, "The report's folder (replaced if it holds a previous report)")
+  sub->add_option("-o,--out", o.out,
+                  "The report's folder: new, empty, or one pbrcheck wrote (replaced as a whole)")
       ->required();
   sub->add_flag("--quiet", o.quiet, "Print nothing but errors");
 }
 
 int runReport(const ReportOptions& o) {
+  checkOutputFolderDestination(outputFolderPath(o.out, "-o"), o.out, "-o");  // before any work
   std::vector<reports::ResultSet> sets;
   if (o.results.empty() && o.store.empty())
     throw InputError("report: give one result set, or two to compare (A, then B), or --store");

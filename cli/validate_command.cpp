@@ -12,6 +12,7 @@
 #include "gpu/context.h"
 #include "ibl/environments.h"
 #include "io/error.h"
+#include "io/output_set.h"
 #include "reports/result_files.h"
 #include "reports/terminal.h"
 
@@ -115,8 +116,7 @@ check::ValidateOptions stageOptions(const ValidateOptions& o) {
     v.frame->mutants = o.mutants;
     v.frame->model = v.brdf.model;
   }
-  reports::checkOutputFolder(o.json_file, "--json");
-  reports::checkOutputFolder(o.out_dir, "--out");
+  reports::checkOutputFile(o.json_file, "--json");
   return v;
 }
 
@@ -217,6 +217,8 @@ int runValidate(const ValidateOptions& o) {
     return kExitPass;
   }
   const check::ValidateOptions inputs = stageOptions(o);
+  std::optional<OutputSet> set;  // the --out folder, checked before any work
+  if (!o.out_dir.empty()) set.emplace(o.out_dir, "--out", "pbrcheck validate");
   auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
   check::ResultDocument doc;
   doc.tool = "pbrcheck validate";
@@ -234,7 +236,10 @@ int runValidate(const ValidateOptions& o) {
   doc.gl_messages = ctx->takeDebugMessages();
   // --json first: it holds no images (--out records those it writes).
   if (!o.json_file.empty()) reports::writeResultFile(o.json_file, doc);
-  if (!o.out_dir.empty()) reports::writeResultFolder(o.out_dir, doc, "validate.json");
+  if (set) {
+    reports::writeResultFolder(set->staging(), doc, "validate.json");
+    set->commit();
+  }
   reports::printVerdict(out, "validate", doc);
   return doc.pass() ? kExitPass : kExitCheckFailed;
 }

@@ -2,6 +2,9 @@
 
 #include <vector>
 
+#include "gpu/macro_expansion.h"
+#include "gpu/watchdog.h"
+
 namespace pbrcheck::gpu {
 namespace {
 
@@ -18,11 +21,31 @@ const char* stageName(GLenum stage) {
   }
 }
 
+// "brdf/brdf.glsl (with ...)": the top file and its includes.
+std::string describe(const ShaderSource& source) {
+  std::string what = source.files.empty() ? "shader" : source.files.front();
+  if (source.files.size() > 1) {
+    what += " (with";
+    for (size_t i = 1; i < source.files.size(); ++i) what += " " + source.files[i];
+    what += ")";
+  }
+  return what;
+}
+
+// Compiling runs the driver's preprocessor and optimizer, which a small hostile source can keep
+// busy for minutes: the expansion is bounded first, and the compile is under the watchdog.
 GLuint compileStage(GLenum stage, const ShaderSource& source) {
+  checkMacroExpansion(source);
   const GLuint shader = glCreateShader(stage);
   const char* text = source.text.c_str();
   glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
+  {
+    const WatchdogScope watchdog(describe(source) + " (compiling the " +
+                                 std::string(stageName(stage)) + " shader)");
+    glCompileShader(shader);
+    GLint done = GL_FALSE;  // a driver may compile in the background: wait for it here
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &done);
+  }
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
@@ -31,13 +54,7 @@ GLuint compileStage(GLenum stage, const ShaderSource& source) {
     std::string log(static_cast<size_t>(std::max(length, 1)), '\0');
     glGetShaderInfoLog(shader, length, nullptr, log.data());
     glDeleteShader(shader);
-    std::string what = source.files.empty() ? "shader" : source.files.front();
-    if (source.files.size() > 1) {
-      what += " (with";
-      for (size_t i = 1; i < source.files.size(); ++i) what += " " + source.files[i];
-      what += ")";
-    }
-    throw ShaderError("the " + std::string(stageName(stage)) + " shader " + what +
+    throw ShaderError("the " + std::string(stageName(stage)) + " shader " + describe(source) +
                       " does not compile:\n" + mapCompilerLog(log.c_str(), source.files));
   }
   return shader;
@@ -46,7 +63,12 @@ GLuint compileStage(GLenum stage, const ShaderSource& source) {
 GLuint link(const std::vector<GLuint>& shaders, const ShaderSource& source) {
   const GLuint program = glCreateProgram();
   for (GLuint s : shaders) glAttachShader(program, s);
-  glLinkProgram(program);
+  {
+    const WatchdogScope watchdog(describe(source) + " (linking)");
+    glLinkProgram(program);
+    GLint done = GL_FALSE;
+    glGetProgramiv(program, GL_LINK_STATUS, &done);
+  }
   for (GLuint s : shaders) {
     glDetachShader(program, s);
     glDeleteShader(s);

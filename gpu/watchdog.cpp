@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,9 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include "io/error.h"
+#include "io/exit_cleanup.h"
 
 namespace pbrcheck::gpu {
 namespace {
@@ -53,6 +57,7 @@ class Watchdog {
                  "PBRCHECK_SHADER_TIMEOUT): a loop that never ends? stopped\n",
                  a.what.c_str(), seconds);
     std::fflush(stderr);
+    removeRegisteredPaths();  // staging folders and temporary files (io/exit_cleanup.h)
     ::_exit(2);
   }
 
@@ -86,21 +91,32 @@ std::optional<double>& configured() {
 
 }  // namespace
 
+double parseShaderTimeout(const std::string& text, const std::string& source) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  const double s = std::strtod(begin, &end);
+  if (text.empty() || end == begin || *end != '\0' || std::isnan(s))
+    throw InputError(source + ": '" + text +
+                     "' is not a number of seconds (e.g. 120; 0 or inf for no limit)");
+  if (s < 0.0)
+    throw InputError(source + ": " + text +
+                     " is negative: the limit is a number of seconds, 0 or more (0 or inf for no "
+                     "limit)");
+  return s;
+}
+
 void setShaderTimeout(double seconds) { configured() = seconds; }
 
 double shaderTimeout() {
   if (configured()) return *configured();
-  if (const char* env = std::getenv("PBRCHECK_SHADER_TIMEOUT"); env && *env) {
-    char* end = nullptr;
-    const double s = std::strtod(env, &end);
-    if (end != env && *end == '\0') return s;
-  }
+  if (const char* env = std::getenv("PBRCHECK_SHADER_TIMEOUT"); env && *env)
+    return parseShaderTimeout(env, "PBRCHECK_SHADER_TIMEOUT");
   return kDefaultShaderTimeout;
 }
 
 WatchdogScope::WatchdogScope(std::string what) : id_(0) {
   const double limit = shaderTimeout();
-  if (limit > 0.0) id_ = Watchdog::get().arm(std::move(what), limit);
+  if (limit > 0.0 && limit < kNoLimitFrom) id_ = Watchdog::get().arm(std::move(what), limit);
 }
 
 WatchdogScope::~WatchdogScope() {

@@ -17,10 +17,20 @@
 namespace pbrcheck::gpu {
 
 inline constexpr double kDefaultShaderTimeout = 120.0;
+// A limit at or above this (about 31 years, and infinity) is no limit in practice: no deadline is
+// armed, since a steady_clock deadline that far away overflows its 64-bit nanoseconds.
+inline constexpr double kNoLimitFrom = 1e9;
 
-// Seconds; 0 or less turns the watchdog off.
+// A limit as written on the command line or in $PBRCHECK_SHADER_TIMEOUT: a number of seconds, 0
+// or more ("inf" included; 0 turns the watchdog off). Anything else (NaN, a negative number, "5s")
+// throws InputError naming `source`, the option or the variable.
+double parseShaderTimeout(const std::string& text, const std::string& source);
+
+// Seconds, as parseShaderTimeout returns them.
 void setShaderTimeout(double seconds);
-double shaderTimeout();  // the limit in force (from the environment unless set)
+// The limit in force: --shader-timeout, else $PBRCHECK_SHADER_TIMEOUT, else the default. Throws
+// InputError when the variable is malformed; the CLI calls it before any work.
+double shaderTimeout();
 
 class WatchdogScope {
  public:

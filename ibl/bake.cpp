@@ -82,7 +82,9 @@ int BakeParams::irradianceSourceLevel() const {
 std::string BakeParams::validate() const {
   if (!isPowerOfTwo(size) || size < 2 || size > 4096)
     return "size must be a power of two in [2, 4096], not " + std::to_string(size);
-  if (levels < 1 || (size >> (levels - 1)) < 1)
+  // Compared with the number of levels the size has, not by shifting: size >> (levels - 1) is
+  // undefined for levels - 1 of 32 or more (and 33 passed).
+  if (levels < 1 || levels > sourceLevels())
     return "levels must be in [1, " + std::to_string(sourceLevels()) + "] for size " +
            std::to_string(size);
   if (samples < 1 || samples > kMaxShaderLoopIterations)

@@ -2,7 +2,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "io/error.h"
@@ -159,7 +161,16 @@ Image loadEnvironment(const std::string& spec, const ImageReadOptions& options) 
   }
   ImageReadOptions rgb = options;
   rgb.channels = 3;
+  // 8192 x 4096, or a six-face strip of 1024 x 6144: refused from the header, before a 16K image
+  // takes 4 GB to decode (the bake resamples to at most 4096^2 faces at 1/4 of that anyway).
+  rgb.max_pixels = std::min<int64_t>(rgb.max_pixels, int64_t{8192} * 4096);
   Image img = readImage(spec, rgb);
+  // An 8- or 16-bit PNG or JPEG holds sRGB-encoded values: decoded to the radiance they stand for
+  // (grey 128 is 0.216, not 0.502). HDR and EXR texels are linear already.
+  if (img.srgb_encoded) {
+    for (float& v : img.pixels) v = static_cast<float>(srgbToLinear(v));
+    img.srgb_encoded = false;
+  }
   if (img.height == 6 * img.width) return sixFaceToEquirect(img, spec);
   if (img.width != 2 * img.height)
     throw InputError(spec +

@@ -13,16 +13,54 @@
 
 namespace pbrcheck {
 
-std::string readTextFile(const std::filesystem::path& path) {
+void requireRegularFile(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path.string() + ": cannot read: is a directory");
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) throw InputError(path.string() + ": cannot read: " + ec.message());
+  const char* what = nullptr;
+  switch (st.type()) {
+    case fs::file_type::regular:
+      return;
+    case fs::file_type::directory:
+      what = "is a directory";
+      break;
+    case fs::file_type::fifo:
+      what = "is a FIFO (named pipe), not a regular file";
+      break;
+    case fs::file_type::character:
+      what = "is a character device, not a regular file";
+      break;
+    case fs::file_type::block:
+      what = "is a block device, not a regular file";
+      break;
+    case fs::file_type::socket:
+      what = "is a socket, not a regular file";
+      break;
+    default:
+      what = "is not a regular file";
+  }
+  throw InputError(path.string() + ": cannot read: " + what);
+}
+
+std::string readTextFile(const std::filesystem::path& path, uintmax_t max_bytes) {
+  requireRegularFile(path);
+  std::error_code ec;
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes)
+    throw InputError(path.string() + ": cannot read: " + std::to_string(size) +
+                     " bytes, more than the " + std::to_string(max_bytes >> 20) +
+                     " MB a text input may have");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot read: " + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw InputError(path.string() + ": cannot read: I/O error");
-  return ss.str();
+  std::string text = ss.str();
+  if (text.size() > max_bytes)  // it grew while read
+    throw InputError(path.string() + ": cannot read: more than the " +
+                     std::to_string(max_bytes >> 20) + " MB a text input may have");
+  return text;
 }
 
 namespace {

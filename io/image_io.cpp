@@ -78,8 +78,7 @@ std::string texelProblem(float v, const ImageReadOptions& options) {
 
 // OpenImageIO's own message for a file it cannot open ("Could not open file") omits why.
 void requireReadable(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path.string() + ": cannot read: is a directory");
+  requireRegularFile(path);  // before open(): a FIFO blocks it, a device feeds the format probe
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(path.string() + ": cannot read: " + std::strerror(errno));
   ::close(fd);
@@ -225,6 +224,23 @@ unsigned char toByte(float v) {
   return static_cast<unsigned char>(std::lround(v * 255.0f));
 }
 
+// An OpenEXR image whose data window (the pixels stored) is not its display window (the image):
+// the data placed where it lies in the display window, black (and alpha 0) elsewhere, what lies
+// outside the display window dropped. OpenImageIO reads the data window alone.
+Image inDisplayWindow(const Image& data, const OIIO::ImageSpec& spec) {
+  Image full = Image::zeros(spec.full_width, spec.full_height, data.channels);
+  for (int y = 0; y < data.height; ++y) {
+    const int fy = spec.y - spec.full_y + y;
+    if (fy < 0 || fy >= full.height) continue;
+    for (int x = 0; x < data.width; ++x) {
+      const int fx = spec.x - spec.full_x + x;
+      if (fx < 0 || fx >= full.width) continue;
+      for (int c = 0; c < data.channels; ++c) full.at(fx, fy, c) = data.at(x, y, c);
+    }
+  }
+  return full;
+}
+
 }  // namespace
 
 Image readImage(const fs::path& path, const ImageReadOptions& options) {
@@ -244,6 +260,11 @@ Image readImage(const fs::path& path, const ImageReadOptions& options) {
     throw InputError(name + ": cannot read: a volume image (depth " + std::to_string(spec.depth) +
                      ")");
   checkSize(name, spec.width, spec.height, options);
+  const bool cropped = spec.full_width > 0 && spec.full_height > 0 &&
+                       (spec.x != spec.full_x || spec.y != spec.full_y ||
+                        spec.width != spec.full_width || spec.height != spec.full_height);
+  if (cropped)
+    checkSize(name + " (its display window)", spec.full_width, spec.full_height, options);
 
   const int read = std::min(spec.nchannels, 4);
   std::vector<float> texels(static_cast<size_t>(spec.width) * spec.height * read);
@@ -253,8 +274,22 @@ Image readImage(const fs::path& path, const ImageReadOptions& options) {
     throw InputError(name + ": corrupt or truncated image: " + oneLine(in->geterror()));
   Image image = convertChannels(std::move(texels), spec.width, spec.height, read,
                                 channelSources(read, spec.alpha_channel, options.channels));
+  if (cropped) image = inDisplayWindow(image, spec);
+  const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+  const bool integer = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
+                       spec.format.basetype == OIIO::TypeDesc::UINT16;
+  image.srgb_encoded =
+      integer && (space.empty() || space == "sRGB" || space == "srgb_rec709_scene");
   validateTexels(image, name, options);
   return image;
+}
+
+double srgbToLinear(double v) {
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+double linearToSrgb(double v) {
+  return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
 void validateTexels(const Image& image, const std::string& name, const ImageReadOptions& options) {

@@ -17,6 +17,10 @@ namespace pbrcheck {
 struct Image {
   int width = 0, height = 0, channels = 0;
   std::vector<float> pixels;  // width * height * channels
+  // Set by readImage for a file of 8- or 16-bit integer texels in a display encoding (OpenImageIO's
+  // oiio:ColorSpace sRGB, or none: PNG and JPEG): the values are as stored, sRGB-encoded, and a
+  // reader that needs radiance decodes them (ibl::loadEnvironment does).
+  bool srgb_encoded = false;
 
   // width x height x channels zeros.
   static Image zeros(int w, int h, int c) {
@@ -40,6 +44,10 @@ struct ImageReadOptions {
   int64_t max_pixels = int64_t{1} << 28;  // larger images are refused before any pixel is read
   int max_dimension = 32768;
 };
+
+// The sRGB transfer function and its inverse (IEC 61966-2-1).
+double srgbToLinear(double v);
+double linearToSrgb(double v);
 
 // Reads any file OpenImageIO reads (.hdr, .exr, .png, .jpg, ...), converted to float: the first
 // subimage at full resolution. 8-bit sRGB files (png/jpg) are returned as stored, with no colour

@@ -2,11 +2,18 @@
 
 #include <unistd.h>
 
+#include <sys/wait.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 #include "gpu/shader_library.h"
 #include "io/error.h"
 #include "io/files.h"
+#include "io/output_set.h"
 #include "reports/page.h"
 #include "reports/sections.h"
 #include "util/provenance.h"
@@ -31,24 +38,28 @@ std::string quote(const fs::path& p) { return util::shellQuote(p.string()); }
 void drawPlots(const Page& page, const fs::path& dir) {
   writeFileAtomic(dir / "plots" / "plots.json",
                   nlohmann::json{{"plots", page.plots()}}.dump(1) + "\n");
-  const fs::path log = dir / "plots" / "plots.log";
+  // The script's messages are read from a pipe, not a log file: on a full disk the log would be
+  // as empty as the plots.
   const std::string command = pythonCommand() + " " + quote(plotsScript()) + " " +
-                              quote(dir / "plots" / "plots.json") + " " + quote(dir) + " 2> " +
-                              quote(log);
-  const int status = std::system(command.c_str());
+                              quote(dir / "plots" / "plots.json") + " " + quote(dir) + " 2>&1";
+  std::string why;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe)
+    throw InputError("report: cannot run " + pythonCommand() + ": " + std::strerror(errno));
+  char buffer[4096];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) why.append(buffer, n);
+  const int status = ::pclose(pipe);
   if (status != 0) {
-    std::string why;
-    try {
-      why = readTextFile(log);
-    } catch (const InputError&) {
-    }
-    if (why.find("No module named 'matplotlib'") != std::string::npos || status == 127 * 256)
+    if (why.find("No module named 'matplotlib'") != std::string::npos ||
+        (WIFEXITED(status) && WEXITSTATUS(status) == 127))
       throw InputError("report: the plots need python3 with matplotlib (" + pythonCommand() +
                        " has none: apt-get install python3-matplotlib, which ./setup.sh does, or "
                        "set PBRCHECK_PYTHON)");
+    while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
+    if (why.empty())
+      why = "exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status);
     throw InputError("report: " + plotsScript().string() + " failed: " + why);
   }
-  fs::remove(log);
 }
 
 // The page, section by section, into `dir`: the result sets' sections, then the history's.
@@ -76,18 +87,8 @@ ReportOutcome writePage(const std::vector<ResultSet>& sets,
   return {dir / "index.html", counts.checks, counts.failed, counts.changed};
 }
 
-void checkDestination(const fs::path& dir, const fs::path& given) {
+void checkPlotsScript() {
   std::error_code ec;
-  if (!fs::is_directory(dir.parent_path(), ec))
-    throw InputError(given.string() + ": cannot write the report: folder " +
-                     dir.parent_path().string() + " does not exist");
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec))
-      throw InputError(given.string() + ": exists and is not a folder; not overwritten");
-    if (!fs::is_empty(dir, ec) && !fs::exists(dir / "index.html", ec))
-      throw InputError(given.string() +
-                       ": exists and is not a pbrcheck report (no index.html); not overwritten");
-  }
   if (!fs::is_regular_file(plotsScript(), ec))
     throw InputError(plotsScript().string() +
                      ": pbrcheck's plot script is missing (set PBRCHECK_SHADER_DIR to the source "
@@ -104,27 +105,11 @@ ReportOutcome writeReport(const std::vector<ResultSet>& runs, const fs::path& di
     throw InputError(
         "report: give one result set, or two to compare (A, then B), or a history store "
         "(--store)");
-  const fs::path dir = fs::absolute(dir_in).lexically_normal();
-  checkDestination(dir, dir_in);
-  // Built beside its destination, renamed into place complete.
-  std::string hidden(1, '.');
-  hidden.append(dir.filename().string());
-  const std::string pid = std::to_string(::getpid());
-  const fs::path temp = dir.parent_path() / (hidden + ".tmp-" + pid);
-  const fs::path old = dir.parent_path() / (hidden + ".old-" + pid);
-  std::error_code ec;
-  fs::remove_all(temp, ec);
-  struct Cleanup {
-    fs::path path;
-    ~Cleanup() {
-      std::error_code e;
-      fs::remove_all(path, e);
-    }
-  } cleanup{temp};
-  ReportOutcome outcome = writePage(runs, history, temp);
-  if (fs::exists(dir, ec)) fs::rename(dir, old);
-  fs::rename(temp, dir);
-  fs::remove_all(old, ec);
+  checkPlotsScript();
+  OutputSet set(dir_in.string(), "-o", "pbrcheck report");  // replaces only a set pbrcheck wrote
+  ReportOutcome outcome = writePage(runs, history, set.staging());
+  set.commit();
+  const fs::path dir = set.destination();
   outcome.index = dir / "index.html";
   return outcome;
 }

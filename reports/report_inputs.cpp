@@ -62,14 +62,24 @@ void take(ResultSet& set, const fs::path& file, const json& doc, bool explicit_f
                    "\", which pbrcheck report does not know");
 }
 
+// A result file: a regular file named *.json; one that stat cannot follow (a symbolic link loop,
+// a dangling link) is named with the reason.
+bool isJsonFile(const fs::directory_entry& e) {
+  if (e.path().extension() != ".json") return false;
+  std::error_code ec;
+  if (e.is_regular_file(ec)) return true;
+  if (ec) throw InputError(e.path().string() + ": cannot read: " + ec.message());
+  return false;
+}
+
 std::vector<fs::path> jsonFiles(const fs::path& dir) {
   std::vector<fs::path> files;
-  std::error_code ec;
+  std::error_code ec, sub;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
-    if (e.is_directory())
-      for (const auto& f : fs::directory_iterator(e.path(), ec))
-        if (f.is_regular_file() && f.path().extension() == ".json") files.push_back(f.path());
+    if (isJsonFile(e)) files.push_back(e.path());
+    if (e.is_directory(sub))
+      for (const auto& f : fs::directory_iterator(e.path(), sub))
+        if (isJsonFile(f)) files.push_back(f.path());
   }
   if (ec) throw InputError(dir.string() + ": cannot list: " + ec.message());
   std::sort(files.begin(), files.end());  // the same order on every file system
@@ -109,7 +119,11 @@ ResultSet loadResultSet(const fs::path& path) {
     take(set, path, parseFile(path), true);
     return set;
   }
-  if (!fs::is_directory(path, ec)) throw InputError(path.string() + ": no such file or folder");
+  if (!fs::is_directory(path, ec)) {
+    if (!fs::exists(fs::symlink_status(path, ec)))
+      throw InputError(path.string() + ": no such file or folder");
+    requireRegularFile(path);  // says what it is instead: a FIFO, a device, a symbolic link loop
+  }
   for (const auto& f : jsonFiles(path)) {
     json doc;
     try {

@@ -9,13 +9,16 @@ namespace pbrcheck::reports {
 
 namespace fs = std::filesystem;
 
-void checkOutputFolder(const std::string& path, const char* option) {
+void checkOutputFile(const std::string& path, const char* option) {
   if (path.empty()) return;
   const auto parent = fs::absolute(path).parent_path();
   std::error_code ec;
   if (!fs::is_directory(parent, ec))
     throw InputError(path + ": cannot write " + option + ": folder " + parent.string() +
                      " does not exist");
+  if (fs::is_directory(path, ec))
+    throw InputError(path + ": cannot write " + option + ": it is a folder (" + option +
+                     " names a file)");
 }
 
 std::vector<fs::path> writeResultFolder(const fs::path& dir, check::ResultDocument& doc,

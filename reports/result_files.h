@@ -21,7 +21,8 @@ std::vector<std::filesystem::path> writeResultFolder(const std::filesystem::path
 // The document alone, without its images (validate --json).
 void writeResultFile(const std::filesystem::path& file, const check::ResultDocument& document);
 
-// An output path's folder must exist before any work is done: InputError naming `option`.
-void checkOutputFolder(const std::string& path, const char* option);
+// An output file's folder must exist, and the path must not be a folder, before any work is done:
+// InputError naming `option`.
+void checkOutputFile(const std::string& path, const char* option);
 
 }  // namespace pbrcheck::reports

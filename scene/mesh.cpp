@@ -124,7 +124,12 @@ void checkBufferFiles(const std::string& json_text, const std::string& name, con
     const std::string what = name + ": buffer " + std::to_string(i) + " (" + uri + "): ";
     const fs::path path = dir / percentDecode(uri);
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw InputError(what + "no such file");
+    if (!fs::exists(path, ec)) throw InputError(what + "no such file");
+    try {
+      requireRegularFile(path);
+    } catch (const InputError& e) {
+      throw InputError(what + e.what());
+    }
     const uintmax_t size = fs::file_size(path, ec);
     if (!ec && b.contains("byteLength") && b["byteLength"].is_number_unsigned() &&
         size != b["byteLength"].get<uintmax_t>())
@@ -493,45 +498,69 @@ std::vector<int> rootNodes(const Gltf& g) {
   return roots;
 }
 
-// Adds the primitives of node `index` and its descendants. `referrer` names who refers to it
-// ("scene", "node 2"); `on_path` marks its ancestors, so that a cycle is an error, and
-// `reached_from` names who referred to each node reached so far: a node reached twice is an error
-// (glTF 2.0, 3.5.1: disjoint trees, each node with one parent at most), else nodes that list the
-// next one twice would draw it 2^n times.
-void addNode(const Gltf& g, int index, const std::string& referrer, const glm::dmat4& parent,
-             std::vector<bool>& on_path, std::vector<std::string>& reached_from, GltfModel& out) {
-  const auto& nodes = g.model.nodes;
-  if (index < 0 || static_cast<size_t>(index) >= nodes.size())
-    g.fail(referrer + ": node " + std::to_string(index) + " does not exist (the file has " +
-           std::to_string(nodes.size()) + ")");
-  const std::string name = "node " + std::to_string(index);
-  if (on_path[static_cast<size_t>(index)])
-    g.fail(name + " is its own ancestor (the node hierarchy has a cycle)");
-  std::string& first_referrer = reached_from[static_cast<size_t>(index)];
-  if (!first_referrer.empty())
-    g.fail(name + " is referred to twice (by " + first_referrer + " and by " + referrer +
-           "): glTF requires each node to have one parent at most");
-  first_referrer = referrer;
-  const tinygltf::Node& node = nodes[static_cast<size_t>(index)];
-  const glm::dmat4 world = parent * localTransform(g, index);
-  if (node.mesh >= 0) {
-    if (static_cast<size_t>(node.mesh) >= g.model.meshes.size())
-      g.fail(name + ": mesh " + std::to_string(node.mesh) + " does not exist (the file has " +
-             std::to_string(g.model.meshes.size()) + ")");
-    const tinygltf::Mesh& mesh = g.model.meshes[static_cast<size_t>(node.mesh)];
-    for (size_t k = 0; k < mesh.primitives.size(); ++k) {
-      const int material = mesh.primitives[k].material;
-      if (material >= 0 && static_cast<size_t>(material) >= out.materials.size())
-        g.fail("mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(k) +
-               ": material " + std::to_string(material) + " does not exist (the file has " +
-               std::to_string(out.materials.size()) + ")");
-      out.primitives.push_back(
-          {readPrimitive(g, static_cast<size_t>(node.mesh), k), glm::mat4(world), material});
-    }
+// The primitives of mesh `mesh_index` of node `node` ("node 3"), placed by `world`.
+void addMeshOfNode(const Gltf& g, const std::string& node, int mesh_index, const glm::dmat4& world,
+                   GltfModel& out) {
+  if (static_cast<size_t>(mesh_index) >= g.model.meshes.size())
+    g.fail(node + ": mesh " + std::to_string(mesh_index) + " does not exist (the file has " +
+           std::to_string(g.model.meshes.size()) + ")");
+  const tinygltf::Mesh& mesh = g.model.meshes[static_cast<size_t>(mesh_index)];
+  for (size_t k = 0; k < mesh.primitives.size(); ++k) {
+    const int material = mesh.primitives[k].material;
+    if (material >= 0 && static_cast<size_t>(material) >= out.materials.size())
+      g.fail("mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(k) +
+             ": material " + std::to_string(material) + " does not exist (the file has " +
+             std::to_string(out.materials.size()) + ")");
+    out.primitives.push_back(
+        {readPrimitive(g, static_cast<size_t>(mesh_index), k), glm::mat4(world), material});
   }
-  on_path[static_cast<size_t>(index)] = true;
-  for (int child : node.children) addNode(g, child, name, world, on_path, reached_from, out);
-  on_path[static_cast<size_t>(index)] = false;
+}
+
+// Adds the primitives of the tree under node `root`, depth first, children in their order. The
+// walk keeps its own stack: a chain of 10,000 nested nodes (a 219 KB file) overflowed the call
+// stack of a recursive one. `on_path` marks the ancestors of the node being entered, so that a
+// cycle is an error, and `reached_from` names who referred to each node reached so far: a node
+// reached twice is an error (glTF 2.0, 3.5.1: disjoint trees, each node with one parent at most),
+// else nodes that list the next one twice would draw it 2^n times.
+void addTree(const Gltf& g, int root, std::vector<bool>& on_path,
+             std::vector<std::string>& reached_from, GltfModel& out) {
+  const auto& nodes = g.model.nodes;
+  struct Entered {
+    int index;
+    glm::dmat4 world;
+    size_t next_child = 0;
+  };
+  std::vector<Entered> stack;
+  const auto enter = [&](int index, const std::string& referrer, const glm::dmat4& parent) {
+    if (index < 0 || static_cast<size_t>(index) >= nodes.size())
+      g.fail(referrer + ": node " + std::to_string(index) + " does not exist (the file has " +
+             std::to_string(nodes.size()) + ")");
+    const std::string name = "node " + std::to_string(index);
+    if (on_path[static_cast<size_t>(index)])
+      g.fail(name + " is its own ancestor (the node hierarchy has a cycle)");
+    std::string& first_referrer = reached_from[static_cast<size_t>(index)];
+    if (!first_referrer.empty())
+      g.fail(name + " is referred to twice (by " + first_referrer + " and by " + referrer +
+             "): glTF requires each node to have one parent at most");
+    first_referrer = referrer;
+    const tinygltf::Node& node = nodes[static_cast<size_t>(index)];
+    const glm::dmat4 world = parent * localTransform(g, index);
+    if (node.mesh >= 0) addMeshOfNode(g, name, node.mesh, world, out);
+    on_path[static_cast<size_t>(index)] = true;
+    stack.push_back({index, world});
+  };
+  enter(root, "scene", glm::dmat4(1.0));
+  while (!stack.empty()) {
+    const Entered top = stack.back();
+    const auto& children = nodes[static_cast<size_t>(top.index)].children;
+    if (top.next_child == children.size()) {
+      on_path[static_cast<size_t>(top.index)] = false;
+      stack.pop_back();
+      continue;
+    }
+    ++stack.back().next_child;
+    enter(children[top.next_child], "node " + std::to_string(top.index), top.world);
+  }
 }
 
 // --- glTF: materials -----------------------------------------------------------------------
@@ -643,8 +672,7 @@ GltfModel loadGltf(const fs::path& file) {
   for (size_t i = 0; i < model.materials.size(); ++i) out.materials.push_back(readMaterial(g, i));
   std::vector<bool> on_path(model.nodes.size(), false);
   std::vector<std::string> reached_from(model.nodes.size());
-  for (int root : rootNodes(g))
-    addNode(g, root, "scene", glm::dmat4(1.0), on_path, reached_from, out);
+  for (int root : rootNodes(g)) addTree(g, root, on_path, reached_from, out);
   if (out.triangles() == 0) g.fail("the scene draws no triangles");
   return out;
 }

@@ -143,6 +143,10 @@ float readFloat(const JsonReader& r, const Range& range) {
   const double x = r.number();
   if (std::abs(x) > std::numeric_limits<float>::max())
     r.fail("value " + formatNumber(x) + " does not fit in a float");
+  if (x != 0.0 && std::abs(x) < std::numeric_limits<float>::min())
+    r.fail("value " + formatNumber(x) +
+           " is too small for a float: it would be stored as 0 or a denormal (the smallest "
+           "normal float is 1.17549e-38)");
   const float f = static_cast<float>(x);
   if (!range.contains(x) || !range.contains(f))
     r.fail("value " + formatNumber(x) + " is out of range " + range.text());

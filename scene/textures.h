@@ -32,8 +32,6 @@ Image proceduralMap(MapKind kind, int height = 512);
 // bad file.
 Image loadMapImage(const std::filesystem::path& file, MapKind kind, int channel = -1);
 
-// The sRGB transfer function and its inverse (IEC 61966-2-1).
-double srgbToLinear(double v);
-double linearToSrgb(double v);
+// srgbToLinear and linearToSrgb: io/image_io.h.
 
 }  // namespace pbrcheck::scene

@@ -113,6 +113,16 @@ add_dependencies(watchdog_test pbrcheck)
 pbrcheck_test(history_cli_test history_cli_test.cpp)
 add_dependencies(history_cli_test pbrcheck)
 
+# Output sets that commit as a whole (io/output_set.h), and the macro bound of the compiler
+# (gpu/macro_expansion.h).
+pbrcheck_test(output_set_test output_set_test.cpp)
+pbrcheck_test(output_sets_cli_test output_sets_cli_test.cpp)
+add_dependencies(output_sets_cli_test pbrcheck)
+pbrcheck_test(outputs_cli_test outputs_cli_test.cpp)
+add_dependencies(outputs_cli_test pbrcheck)
+pbrcheck_test(macro_expansion_test macro_expansion_test.cpp)
+pbrcheck_test(option_parsing_test option_parsing_test.cpp)
+
 # The unit tests: no GPU, no EGL context, no pbrcheck binary (ctest -L unit; what CI runs under
 # AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test
@@ -120,7 +130,7 @@ set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations
     scene_test mesh_test textures_test bench_compare_test paired_ratio_test median_interval_test change_points_test
     history_store_test history_command_test dfg_test cubemap_test irradiance_test
     environment_test image_io_test progress_test stage_test result_json_test brdf_terms_test
-    brdf_mapping_test)
+    brdf_mapping_test output_set_test macro_expansion_test option_parsing_test)
 set_tests_properties(${PBRCHECK_UNIT_TESTS} PROPERTIES LABELS unit)
 if(PBRCHECK_SANITIZE)
   # Leaks inside third-party libraries only are suppressed (cmake/lsan.supp).

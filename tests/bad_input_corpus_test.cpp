@@ -9,6 +9,7 @@
 // one core; so the runs a test program is asked for (--gtest_filter) all run at once on first use,
 // a few at a time, each in a folder of its own, and each test then judges its run's outcome.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -39,9 +40,11 @@ const fs::path kCorpus = fs::path(PBRCHECK_SOURCE_DIR) / "tests" / "corpus";
 // The corpus's own machinery, not bad input.
 const std::set<std::string> kNotInput = {"corpus.json", "make_corpus.py"};
 // The files a previous run left in {out}: each must survive a failed run byte for byte.
-const std::vector<std::string> kPreviousResults = {
-    "frame.png",  "frame.exr",  "render.json",   "bake.json",         "dfg.exr",
-    "bench.json", "index.html", "validate.json", "images/dfg_gpu.png"};
+const std::vector<std::string> kPreviousResults =
+    {"frame.png",       "frame.exr",     "render.json",
+     "bake.json",       "dfg.exr",       "bench.json",
+     "index.html",      "validate.json", "images/dfg_gpu.png",
+     ".pbrcheck-output"};        // the marker of a folder pbrcheck wrote (io/output_set.h)
 constexpr int kTimeLimit = 120;  // seconds a run may take: a hang fails its test, not the suite
 
 std::string readBytes(const fs::path& p) {
@@ -144,7 +147,16 @@ Outcome runInWorkspace(const CorpusRun& run, const fs::path& work) {
   fs::create_directories(tmp);
   for (const auto& f : kPreviousResults)
     std::ofstream(out / f, std::ios::binary) << "previous run's " << f << ": keep me\n";
-  const fs::path input = kCorpus / run.entry.at("input").get<std::string>();
+  // An input that cannot be committed: "fifo:NAME", a named pipe made in the workspace, or a
+  // device given by its absolute path (/dev/zero).
+  const std::string given = run.entry.at("input").get<std::string>();
+  fs::path input = kCorpus / given;
+  if (given.rfind("fifo:", 0) == 0) {
+    input = work / given.substr(5);
+    ::mkfifo(input.c_str(), 0600);
+  } else if (fs::path(given).is_absolute()) {
+    input = given;
+  }
   std::string args;
   for (const std::string& a : run.args) {
     std::string arg = replaced(a, "{input}", input.string());
@@ -282,7 +294,8 @@ TEST(BadInputCorpusFiles, EveryFileIsUsedByACase) {
     categories.insert(c.at("category").get<std::string>());
     // The input is a file, or a folder (whose files are among the uses).
     const std::string input = c.at("input");
-    EXPECT_TRUE(fs::exists(kCorpus / input)) << name << ": " << input << " is missing";
+    const bool special = input.rfind("fifo:", 0) == 0 || fs::path(input).is_absolute();
+    EXPECT_TRUE(special || fs::exists(kCorpus / input)) << name << ": " << input << " is missing";
     used.insert(input);
     for (const auto& u : c.value("uses", json::array())) {
       EXPECT_TRUE(fs::is_regular_file(kCorpus / u.get<std::string>())) << name << ": " << u;
@@ -308,7 +321,7 @@ TEST(BadInputCorpusFiles, EveryFileIsUsedByACase) {
   }
   EXPECT_GE(files, 40u);
   EXPECT_EQ(categories, (std::set<std::string>{"image", "gltf", "scene", "sweep", "glsl", "mapping",
-                                               "result"}));
+                                               "result", "special"}));
 }
 
 }  // namespace

@@ -77,6 +77,12 @@ TEST_F(BakeCli, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_NE(loop.err.find("65535"), std::string::npos) << loop.err;
   EXPECT_EQ(runPbrcheck("bake builtin:sky -o " + path("out") + " --lod-mapping cubic").exit_code,
             2);
+  // 33 levels passed validation through an undefined shift, then failed writing level 5.
+  for (const char* levels : {"33", "34", "36", "97", "100"}) {
+    const auto r = runPbrcheck("bake builtin:sky -o " + path("out") + " --levels " + levels);
+    EXPECT_EQ(r.exit_code, 2) << levels << ": " << r.err;
+    EXPECT_NE(r.err.find("levels must be in [1, 9] for size 256"), std::string::npos) << r.err;
+  }
   EXPECT_FALSE(std::filesystem::exists(path("out")));
 }
 

@@ -160,3 +160,81 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace pbrcheck
+
+namespace pbrcheck {
+namespace {
+
+// A Google Benchmark JSON baseline of one benchmark, `name`, baked at `bake_size`.
+std::string writeBaseline(const std::filesystem::path& file, const std::string& name,
+                          int bake_size) {
+  nlohmann::json doc = {{"context", {{"bake_size", std::to_string(bake_size)}}},
+                        {"benchmarks", nlohmann::json::array()}};
+  for (int k = 0; k < 3; ++k)
+    doc["benchmarks"].push_back({{"name", name},
+                                 {"run_name", name},
+                                 {"run_type", "iteration"},
+                                 {"repetitions", 3},
+                                 {"repetition_index", k},
+                                 {"iterations", 1},
+                                 {"real_time", 10.0 + k},
+                                 {"cpu_time", 10.0 + k},
+                                 {"time_unit", "ms"}});
+  std::ofstream(file) << doc.dump(1);
+  return file.string();
+}
+
+class BenchBaseline : public test::TempDirTest {};
+
+// A baseline that shares no benchmark with the run compares nothing: exit 2, not "0 compared".
+TEST_F(BenchBaseline, ABaselineWithNoBenchmarkInCommonIsAnError) {
+  const std::string base = writeBaseline(dir_ / "base.json", "Frame/none/r0.50/1920x1080", 32);
+  const auto r = test::runPbrcheck(
+      "bench --filter Frame/none/r0.50/640x360 --repetitions 1 --min-time 0 --no-lab "
+      "--bake-size 32 --baseline " +
+      base);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("base.json: no benchmark in common"), std::string::npos) << r.err;
+}
+
+// A baseline baked at another size is refused before the run, naming both sizes.
+TEST_F(BenchBaseline, ABaselineAtAnotherBakeSizeIsRefusedNamingBoth) {
+  const std::string base = writeBaseline(dir_ / "base.json", "Frame/none/r0.50/640x360", 64);
+  const auto r = test::runPbrcheck(
+      "bench --filter Frame/none/r0.50/640x360 --repetitions 1 --min-time 0 --no-lab "
+      "--bake-size 32 --baseline " +
+      base);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--bake-size 64, this run with --bake-size 32"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("Frame/"), std::string::npos) << "refused before the run: " << r.out;
+}
+
+// bench's temporary run file is gone after a watchdog stop, SIGINT and SIGTERM.
+TEST_F(BenchBaseline, TheTemporaryRunFileIsRemovedOnEveryWayOut) {
+  std::filesystem::create_directories(dir_ / "tmp");
+  const std::string tmp = "TMPDIR=" + path("tmp");
+  const std::string run =
+      "bench --filter Frame/all/r0.50/640x360 --repetitions 50 --min-time 0.2 --no-lab "
+      "--bake-size 32";
+  // A frame of 60000 sines a pixel: the watchdog stops the benchmark in its first frames.
+  std::ofstream(dir_ / "slow.glsl") << test::slowedPixelColor(60000);
+  const auto watchdog = test::runPbrcheck(
+      run + " --shader-timeout 3 --shader ibl/pixel_color.glsl=" + path("slow.glsl"), tmp);
+  EXPECT_EQ(watchdog.exit_code, 2) << watchdog.err;
+  EXPECT_NE(watchdog.err.find("did not finish within 3 s"), std::string::npos) << watchdog.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir_ / "tmp")) << "after the watchdog's stop";
+  for (const char* sig : {"INT", "TERM"}) {
+    // Started in the background, signalled once its temporary file exists.
+    const std::string line = "sh -c '" + tmp + " " + std::string(PBRCHECK_BINARY) + " " + run +
+                             " >/dev/null 2>&1 & p=$!; for i in $(seq 600); do "
+                             "ls " +
+                             path("tmp") +
+                             "/pbrcheck_bench_* >/dev/null 2>&1 && break; "
+                             "sleep 0.05; done; sleep 0.5; kill -" +
+                             sig + " $p; wait $p'";
+    EXPECT_NE(std::system(line.c_str()), -1);
+    EXPECT_TRUE(std::filesystem::is_empty(dir_ / "tmp")) << "after SIG" << sig;
+  }
+}
+
+}  // namespace
+}  // namespace pbrcheck

@@ -1,4 +1,5 @@
 // Environments: the built-in procedural ones and loading from files (ibl/environments.h).
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
@@ -97,6 +98,64 @@ TEST_F(EnvironmentFiles, SixFaceStripLoadsAsTheSameEnvironment) {
                          -std::sin(theta) * std::cos(phi));
       const auto L = builtinRadiance("gradient", d);
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(eq.at(x, y, c), L[c], 5e-3) << x << "," << y;
+    }
+}
+
+}  // namespace
+}  // namespace pbrcheck::ibl
+
+namespace pbrcheck::ibl {
+namespace {
+
+// An image file of `w` x `h` RGB texels, all `value`, of `type`; a data window `data` (x, y, w,
+// h) inside the display window where given.
+void writeOiio(const std::string& file, int w, int h, OIIO::TypeDesc type, float value,
+               const int* data = nullptr) {
+  OIIO::ImageSpec spec(data ? data[2] : w, data ? data[3] : h, 3, type);
+  if (data) {
+    spec.x = data[0];
+    spec.y = data[1];
+    spec.full_x = spec.full_y = 0;
+    spec.full_width = w;
+    spec.full_height = h;
+  }
+  auto out = OIIO::ImageOutput::create(file);
+  ASSERT_TRUE(out && out->open(file, spec)) << OIIO::geterror();
+  std::vector<float> texels(static_cast<size_t>(spec.width) * spec.height * 3, value);
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, texels.data()));
+  out->close();
+}
+
+class LdrAndCroppedEnvironments : public test::TempDirTest {};
+
+// 8- and 16-bit PNG and JPEG environments hold sRGB-encoded values: grey 128 is radiance 0.216,
+// not 0.502 (issue 13, item 9). HDR and EXR texels are taken as linear.
+TEST_F(LdrAndCroppedEnvironments, AnLdrEnvironmentIsDecodedFromSrgb) {
+  writeOiio(path("grey8.png"), 16, 8, OIIO::TypeDesc::UINT8, 128.0f / 255.0f);
+  writeOiio(path("grey16.png"), 16, 8, OIIO::TypeDesc::UINT16, 0.5f);
+  writeOiio(path("grey.jpg"), 16, 8, OIIO::TypeDesc::UINT8, 128.0f / 255.0f);
+  writeOiio(path("grey.exr"), 16, 8, OIIO::TypeDesc::HALF, 0.5f);
+  for (float v : loadEnvironment(path("grey8.png")).pixels)
+    ASSERT_NEAR(v, srgbToLinear(128.0 / 255.0), 1e-6);
+  for (float v : loadEnvironment(path("grey16.png")).pixels)
+    ASSERT_NEAR(v, srgbToLinear(32768.0 / 65535.0), 1e-5);
+  for (float v : loadEnvironment(path("grey.jpg")).pixels)
+    ASSERT_NEAR(v, srgbToLinear(128.0 / 255.0), 0.01);  // JPEG's own rounding
+  for (float v : loadEnvironment(path("grey.exr")).pixels) ASSERT_EQ(v, 0.5f);
+}
+
+// An EXR whose data window is smaller than its display window: the data in its place in the
+// whole image, black elsewhere (it was baked as if the crop were the whole sphere).
+TEST_F(LdrAndCroppedEnvironments, AnExrDataWindowLiesInItsDisplayWindow) {
+  const int data[4] = {4, 2, 6, 3};  // x, y, w, h
+  writeOiio(path("crop.exr"), 16, 8, OIIO::TypeDesc::FLOAT, 2.0f, data);
+  const Image img = loadEnvironment(path("crop.exr"));
+  ASSERT_EQ(img.width, 16);
+  ASSERT_EQ(img.height, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const bool inside = x >= 4 && x < 10 && y >= 2 && y < 5;
+      ASSERT_EQ(img.at(x, y, 0), inside ? 2.0f : 0.0f) << x << ", " << y;
     }
 }
 

@@ -428,6 +428,28 @@ TEST_F(GltfFilesTest, ComposesNodeTransforms) {
   EXPECT_EQ(model.triangles(), 4u);
 }
 
+// A chain of 10,000 nested nodes (issue 13: it overflowed the stack of a recursive walk) loads,
+// and the translations of all of them add up; a cycle at that depth is still found.
+TEST_F(GltfFilesTest, ATreeTenThousandNodesDeepLoads) {
+  constexpr int kDepth = 10000;
+  GltfFiles f = quad();
+  json nodes = json::array();
+  for (int k = 0; k < kDepth; ++k) {
+    json node = {{"translation", {0.001, 0, 0}}};
+    if (k + 1 < kDepth)
+      node["children"] = {k + 1};
+    else
+      node["mesh"] = 0;
+    nodes.push_back(node);
+  }
+  f.doc["nodes"] = nodes;
+  const GltfModel model = load(f);
+  ASSERT_EQ(model.primitives.size(), 1u);
+  EXPECT_NEAR((model.primitives[0].transform * glm::vec4(0, 0, 0, 1)).x, 10.0f, 1e-3f);
+  f.doc["nodes"][kDepth - 1]["children"] = {0};
+  EXPECT_EQ(errorOf([&] { load(f); }).find("node 0 is its own ancestor"), write(f).size() + 2);
+}
+
 // The default scene ("scene"), else scene 0, else every root node (a node nobody's child).
 TEST_F(GltfFilesTest, DrawsTheDefaultSceneElseSceneZeroElseTheRoots) {
   GltfFiles f = quad();

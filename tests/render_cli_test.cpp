@@ -56,8 +56,9 @@ TEST_F(RenderCli, DefaultSceneWritesLinearAndDisplayFrames) {
   EXPECT_EQ(j["draws"].size(), 1u);
   EXPECT_EQ(j["draws"][0]["entity"], "sphere");
   EXPECT_TRUE(j["draws"][0]["displaced"].get<bool>());
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "out"), fs::directory_iterator()), 3)
-      << "frame.exr, frame.png, render.json and no temporary file";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "out"), fs::directory_iterator()), 4)
+      << "frame.exr, frame.png, render.json, the marker .pbrcheck-output and no temporary file";
+  EXPECT_TRUE(fs::exists(dir_ / "out" / ".pbrcheck-output"));
 }
 
 // Deterministic: the same scene gives the same pixels, run after run.

@@ -192,7 +192,7 @@ TEST_F(Report, ReplacesAPreviousReportAndNothingElse) {
   std::ofstream(mine / "notes.txt") << "mine";
   const auto r = runPbrcheck("report " + q(root_ / "A") + " -o " + q(mine));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("not a pbrcheck report"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("was not written by pbrcheck"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(mine / "notes.txt"), "mine");
   EXPECT_FALSE(fs::exists(mine / "index.html"));
 }

@@ -302,8 +302,12 @@ TEST_F(SceneTest, ValuesOutOfRangeAreErrors) {
             "scene.json: /camera: near (200) must be less than far (100)")
       << "a near beyond the default far";
   EXPECT_EQ(errorOf(R"({"camera": {"near": 1e-50}})"),
-            "scene.json: /camera/near: value 1e-50 is out of range (0, inf)")
-      << "checked on the float that is stored";
+            "scene.json: /camera/near: value 1e-50 is too small for a float: it would be stored as "
+            "0 or a denormal (the smallest normal float is 1.17549e-38)")
+      << "a value that underflows the float that is stored is named as such";
+  EXPECT_EQ(errorOf(R"({"light": {"range": 1e-300}})"),
+            "scene.json: /light/range: value 1e-300 is too small for a float: it would be stored "
+            "as 0 or a denormal (the smallest normal float is 1.17549e-38)");
   EXPECT_EQ(errorOf(R"({"light": {"range": 0}})"),
             "scene.json: /light/range: value 0 is out of range (0, inf)");
   EXPECT_EQ(errorOf(R"({"light": {"intensity": 1e39}})"),

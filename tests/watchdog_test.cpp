@@ -64,5 +64,79 @@ TEST_F(Watchdog, NeverStopsTheShippedShaders) {
   EXPECT_EQ(render.exit_code, 0) << render.out << render.err;
 }
 
+// A limit too large for a deadline (1e10 s overflows steady_clock's nanoseconds), or infinite,
+// is no limit: a healthy run is not stopped at once.
+TEST_F(Watchdog, LargeAndInfiniteLimitsMeanNoLimit) {
+  for (const std::string limit : {"1e10", "1e308", "inf"}) {
+    const auto r =
+        runPbrcheck("validate --no-ibl --no-frame --count 1000 --quiet --shader-timeout " + limit);
+    EXPECT_EQ(r.exit_code, 0) << limit << ": " << r.err;
+    EXPECT_EQ(r.err.find("did not finish"), std::string::npos) << limit << ": " << r.err;
+  }
+  const auto env = runPbrcheck("validate --no-ibl --no-frame --count 1000 --quiet",
+                               "PBRCHECK_SHADER_TIMEOUT=inf");
+  EXPECT_EQ(env.exit_code, 0) << env.err;
+}
+
+// NaN, a negative number and malformed values are errors that name the option or the variable,
+// in one short line, before any work.
+TEST_F(Watchdog, MalformedLimitsAreRefusedNamingTheOptionOrTheVariable) {
+  for (const std::string limit : {"nan", "-1", "abc", "5s"}) {
+    const auto r =
+        runPbrcheck("validate --no-ibl --no-frame --count 1000 --shader-timeout " + limit);
+    EXPECT_EQ(r.exit_code, 2) << limit << ": " << r.out << r.err;
+    EXPECT_NE(r.err.find("--shader-timeout"), std::string::npos) << limit << ": " << r.err;
+    EXPECT_LT(r.err.size(), 300u) << limit << ": " << r.err;
+    const auto env = runPbrcheck("validate --no-ibl --no-frame --count 1000",
+                                 "PBRCHECK_SHADER_TIMEOUT=" + limit);
+    EXPECT_EQ(env.exit_code, 2) << limit << ": " << env.out << env.err;
+    EXPECT_NE(env.err.find("PBRCHECK_SHADER_TIMEOUT"), std::string::npos) << limit << env.err;
+    EXPECT_EQ(env.out.find("BRDF"), std::string::npos) << "refused before any work: " << env.out;
+  }
+}
+
+// A BRDF file whose D_GGX holds 2^`doublings` copies of a statement through macros that each
+// use the one before twice: a few hundred bytes of source.
+std::string macroBrdf(const fs::path& dir, int doublings, const std::string& name) {
+  std::string text = test::slurp(fs::path(PBRCHECK_SOURCE_DIR) / "brdf/brdf.glsl");
+  std::string defines = "#define S0 slow = sin(slow * 1.3);\n";
+  for (int k = 1; k <= doublings; ++k)
+    defines += "#define S" + std::to_string(k) + " S" + std::to_string(k - 1) + " S" +
+               std::to_string(k - 1) + "\n";
+  const std::string at = "  return a2 / (PI * d * d);\n}";
+  text.replace(text.find(at), at.size(),
+               "  float slow = NoH;\n  S" + std::to_string(doublings) +
+                   "\n  return a2 / (PI * d * d) + slow * 1e-30;\n}");
+  text.insert(text.find("float D_GGX("), defines);
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
+
+// The macro bomb of issue 13 (22 doublings: 40 s and 4 GB in Mesa's preprocessor) is refused at
+// once, naming the file, the line and the macro.
+TEST_F(Watchdog, AMacroBombIsRefusedBeforeTheCompilerExpandsIt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r =
+      runPbrcheck("validate --no-ibl --count 1000 --brdf " + macroBrdf(dir_, 22, "bomb.glsl"));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("bomb.glsl:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the macro S22 expands to more than"), std::string::npos) << r.err;
+  EXPECT_LT(seconds, 30.0) << "refused, not expanded";
+}
+
+// Compiling is under the watchdog: a source below the expansion bound whose compile takes far
+// longer than the limit (2^13 statements: seconds in llvmpipe's LLVM) is stopped with the
+// watchdog's message.
+TEST_F(Watchdog, CompilingIsUnderTheWatchdog) {
+  const auto r = runPbrcheck("validate --no-ibl --count 1000 --shader-timeout 0.05 --brdf " +
+                             macroBrdf(dir_, 13, "long_compile.glsl"));
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("long_compile.glsl"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(compiling the"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did not finish within 0.05 s"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace pbrcheck

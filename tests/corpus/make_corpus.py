@@ -175,6 +175,7 @@ def main():
     # Headers only: 40000 pixels a side, and 32768 x 16384 (2^29 pixels).
     write("images/png_huge_side.png", png(40000, 20000, idat=zlib.compress(b"\0" * 64)))
     write("images/png_huge_area.png", png(32768, 16384, idat=zlib.compress(b"\0" * 64)))
+    write("images/png_16k_environment.png", png(16384, 8192, idat=zlib.compress(b"\0" * 64)))
     write("images/png_zero_width.png", png(0, 32, idat=zlib.compress(b"\0" * 32)))
 
     # glTF buffers: a triangle's positions (3 x VEC3 FLOAT, 36 bytes), then its indices (3 x

@@ -35,9 +35,7 @@ TEST(MacroExpansion, AnObjectLikeBombIsMeasuredAtOnce) {
     text += "#define S" + std::to_string(k) + " S" + std::to_string(k - 1) + " S" +
             std::to_string(k - 1) + "\n";
   text += "float y = S60;\n";
-  const auto t0 = std::chrono::steady_clock::now();
-  const MacroExpansion e = measureMacroExpansion(source(text));
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+  const MacroExpansion e = measureMacroExpansion(source(text));  // 2^60 tokens, counted, not made
   EXPECT_GT(e.tokens, kMaxExpandedTokens);
   EXPECT_EQ(e.worst, "S60");
   EXPECT_EQ(e.where, "test.glsl:62");

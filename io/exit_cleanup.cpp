@@ -4,9 +4,11 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -25,6 +27,21 @@ struct Slot {
 };
 Slot g_slots[kSlots];
 std::mutex g_claim;  // between registering threads; the handler takes no lock
+
+// Child pids: -1 a free slot, 0 claimed with nothing to kill.
+std::atomic<int> g_children[kSlots] = {-1, -1, -1, -1, -1, -1, -1, -1,
+                                       -1, -1, -1, -1, -1, -1, -1, -1};
+
+void killRegisteredChildren() noexcept {
+  for (std::atomic<int>& c : g_children) {
+    const int pid = c.load(std::memory_order_acquire);
+    if (pid <= 0) continue;
+    ::kill(-pid, SIGKILL);  // its process group (io/child_process.cpp makes one)
+    ::kill(pid, SIGKILL);   // in case it is killed before it made the group
+    while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+    }
+  }
+}
 
 struct LinuxDirent64 {
   ino64_t d_ino;
@@ -96,6 +113,7 @@ void installHandlers() {
 }  // namespace
 
 void removeRegisteredPaths() noexcept {
+  killRegisteredChildren();
   for (Slot& s : g_slots)
     if (s.used.load(std::memory_order_acquire)) removePath(s.path);
 }
@@ -127,5 +145,23 @@ RemovedOnExit::~RemovedOnExit() {
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
 }
+
+ChildProcessGuard::ChildProcessGuard() {
+  installHandlers();
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = -1;
+    if (g_children[i].compare_exchange_strong(expected, 0)) {
+      slot_ = i;
+      return;
+    }
+  }
+  throw std::length_error("ChildProcessGuard: more than 16 children at once");
+}
+
+void ChildProcessGuard::set(int pid) noexcept {
+  g_children[slot_].store(pid, std::memory_order_release);
+}
+
+ChildProcessGuard::~ChildProcessGuard() { g_children[slot_].store(-1, std::memory_order_release); }
 
 }  // namespace pbrcheck

@@ -27,7 +27,22 @@ class RemovedOnExit {
   std::filesystem::path path_;
 };
 
-// Removes every registered path now; async-signal-safe.
+// A child process killed (its process group, by pid) and reaped before the registered paths are
+// removed: a helper that writes into a staging folder must not outlive the cleanup and write
+// there again (io/child_process.h). At most 16 at once.
+class ChildProcessGuard {
+ public:
+  ChildProcessGuard();  // claims a slot; set() the pid once forked
+  ~ChildProcessGuard();
+  ChildProcessGuard(const ChildProcessGuard&) = delete;
+  ChildProcessGuard& operator=(const ChildProcessGuard&) = delete;
+  void set(int pid) noexcept;  // 0: nothing to kill (not started yet, or reaped)
+
+ private:
+  int slot_ = -1;
+};
+
+// Kills and reaps every registered child, then removes every registered path; async-signal-safe.
 void removeRegisteredPaths() noexcept;
 
 }  // namespace pbrcheck

@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "gpu/shader_library.h"
+#include "io/child_process.h"
 #include "io/error.h"
 #include "io/files.h"
 #include "io/output_set.h"
@@ -32,32 +33,27 @@ std::string pythonCommand() {
   return "python3";
 }
 
-std::string quote(const fs::path& p) { return util::shellQuote(p.string()); }
-
 // The plots the sections described, drawn by matplotlib.
 void drawPlots(const Page& page, const fs::path& dir) {
   writeFileAtomic(dir / "plots" / "plots.json",
                   nlohmann::json{{"plots", page.plots()}}.dump(1) + "\n");
   // The script's messages are read from a pipe, not a log file: on a full disk the log would be
-  // as empty as the plots.
-  const std::string command = pythonCommand() + " " + quote(plotsScript()) + " " +
-                              quote(dir / "plots" / "plots.json") + " " + quote(dir) + " 2>&1";
-  std::string why;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe)
-    throw InputError("report: cannot run " + pythonCommand() + ": " + std::strerror(errno));
-  char buffer[4096];
-  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) why.append(buffer, n);
-  const int status = ::pclose(pipe);
-  if (status != 0) {
-    if (why.find("No module named 'matplotlib'") != std::string::npos ||
-        (WIFEXITED(status) && WEXITSTATUS(status) == 127))
+  // as empty as the plots. The script is killed with pbrcheck (io/child_process.h): it writes
+  // into the staging folder that a signal removes.
+  const ChildOutcome run =
+      runCapturingOutput({pythonCommand(), plotsScript().string(),
+                          (dir / "plots" / "plots.json").string(), dir.string()});
+  std::string why = run.output;
+  if (run.status != 0) {
+    if (why.find("No module named 'matplotlib'") != std::string::npos || !run.started)
       throw InputError("report: the plots need python3 with matplotlib (" + pythonCommand() +
                        " has none: apt-get install python3-matplotlib, which ./setup.sh does, or "
                        "set PBRCHECK_PYTHON)");
     while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
     if (why.empty())
-      why = "exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status);
+      why = WIFEXITED(run.status)
+                ? "exit status " + std::to_string(WEXITSTATUS(run.status))
+                : std::string("killed by signal ") + strsignal(WTERMSIG(run.status));
     throw InputError("report: " + plotsScript().string() + " failed: " + why);
   }
 }

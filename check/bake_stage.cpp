@@ -31,7 +31,8 @@ StageResult bakeResult(const ibl::BakeResult& bake, const std::string& source,
                   {"source_image",
                    {{"width", source_image.width},
                     {"height", source_image.height},
-                    {"pixel_sha1", pixelHash(source_image)}}},
+                    {"pixel_sha1", pixelHash(source_image)},
+                    {"channels", source_image.source_channels}}},
                   {"bake", ibl::bakeParamsJson(p)}};
   r.images.push_back(file("dfg.exr", "split-sum table (A red, B green)", StageImage::Kind::kTable,
                           ibl::dfgImage(bake), ibl::dfgExrOptions(p, float32)));

@@ -9,7 +9,8 @@ set(PBRCHECK_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzzer runs under ctest 
 add_custom_target(fuzzers)
 
 # pbrcheck_fuzzer(NAME [SECONDS S] SOURCES ... LIBRARIES ...): fuzz_NAME from NAME_fuzzer.cpp, and
-# its test, which runs it for S seconds (PBRCHECK_FUZZ_SECONDS by default).
+# its test, which runs it for S seconds (PBRCHECK_FUZZ_SECONDS by default), and fuzz_NAME_million
+# (label long), which runs it to 10^6 executions.
 function(pbrcheck_fuzzer name)
   cmake_parse_arguments(F "" "SECONDS" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT F_SECONDS)
@@ -27,15 +28,29 @@ function(pbrcheck_fuzzer name)
   if(NOT EXISTS ${dict})
     set(dict "")
   endif()
-  add_test(NAME ${target}
-           COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${target}> -DNAME=${target}
-                   -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
-                   -DDICT=${dict}
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
-                   -DSECONDS=${F_SECONDS}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
-  math(EXPR timeout "${F_SECONDS} + 120")
-  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
+  foreach(kind short million)
+    if(kind STREQUAL short)
+      set(test ${target})
+      set(seconds ${F_SECONDS})
+      set(runs "")
+      set(labels fuzz)
+    else()
+      # The deep run: 10^6 executions, within 4 hours (ctest -L long; docs/TESTING.md).
+      set(test ${target}_million)
+      set(seconds 14400)
+      set(runs 1000000)
+      set(labels "fuzz;long")
+    endif()
+    add_test(NAME ${test}
+             COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${target}> -DNAME=${test}
+                     -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
+                     -DDICT=${dict}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${test}
+                     -DSECONDS=${seconds} -DRUNS=${runs}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+    math(EXPR timeout "${seconds} + 120")
+    set_tests_properties(${test} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+  endforeach()
 endfunction()
 
 # Scene files: the JSON, --set, the strict parse, toJson.

@@ -12,7 +12,7 @@
 //
 // Only the reader that the extension names is tried (OpenImageIO's try_all_readers is off): the
 // other codecs OpenImageIO bundles are third-party code, fuzzed upstream, and each would make every
-// input several times slower. The pixel limit is 2^20 instead of 2^28, so that a header claiming a
+// input several times slower. The pixel limit is 2^16 instead of 2^28, so that a header claiming a
 // huge image cannot exhaust the fuzzer's memory (the limit itself is what is being checked).
 #include <OpenImageIO/imageio.h>
 
@@ -53,7 +53,7 @@ void fromFile(const uint8_t* data, size_t size) {
   const std::filesystem::path path = fuzz::scratchDir() / name;
   fuzz::writeFile(path, std::string_view(reinterpret_cast<const char*>(data + 1), size - 1));
   ImageReadOptions options;
-  options.max_pixels = int64_t{1} << 20;
+  options.max_pixels = int64_t{1} << 16;
   Image env;
   if (!fuzz::acceptsOrInputError([&] { env = ibl::loadEnvironment(path.string(), options); }))
     return;

@@ -1,6 +1,8 @@
 # Runs one libFuzzer target for a bounded time (the fuzz_* tests of ctest -L fuzz):
 #   cmake -DFUZZER=exe -DNAME=fuzz_x -DSEEDS=fuzz/corpus/x -DDICT=file-or-empty -DWORK=dir
-#         -DSECONDS=20 -P run_fuzzer.cmake
+#         -DSECONDS=20 [-DRUNS=1000000] -P run_fuzzer.cmake
+# With RUNS, it runs until that many executions (SECONDS is then only a bound) and fails if it
+# stopped short: the recorded deep runs of ctest -L long (docs/TESTING.md).
 # over a fresh copy of the seed corpus in WORK/corpus (the committed corpus is never modified);
 # crash, leak, timeout and out-of-memory inputs land in WORK/artifacts/ (kept from run to run).
 # Prints "NAME: N executions in S s (R/s), corpus ...", or the fuzzer's whole output and an error.
@@ -20,6 +22,9 @@ set(args -max_total_time=${SECONDS} -rss_limit_mb=2048 -timeout=10 -print_final_
          -print_funcs=0 -artifact_prefix=${WORK}/artifacts/)
 if(DICT)
   list(APPEND args -dict=${DICT})
+endif()
+if(RUNS)
+  list(APPEND args -runs=${RUNS})
 endif()
 # Leaks inside third-party libraries (cmake/lsan.supp); print_suppressions=0 keeps the log short.
 get_filename_component(here ${CMAKE_CURRENT_LIST_FILE} DIRECTORY)
@@ -45,3 +50,6 @@ else()
 endif()
 message("${NAME}: ${runs} executions in ${seconds} s (${rate}/s), "
         "corpus ${seed_count} seeds -> ${corpus_count} inputs")
+if(RUNS AND runs LESS RUNS)
+  message(FATAL_ERROR "${NAME}: ${runs} executions, short of ${RUNS} within ${SECONDS} s")
+endif()

@@ -11,6 +11,9 @@ namespace pbrcheck::gpu {
 namespace fs = std::filesystem;
 namespace {
 
+// The patterns below start with ^: tried at the start of the line only.
+constexpr auto kAnchored = std::regex_constants::match_continuous;
+
 constexpr int kMaxIncludeDepth = 32;
 
 // `#line L N` for line L of source string N. Mesa (22.3) reports some errors (a call of an
@@ -120,9 +123,13 @@ class Assembler {
     for (size_t i = 0; i < lines.size(); ++i) {
       const std::string& line = lines[i];
       const int line_no = static_cast<int>(i) + 1;
-      const bool directive_ok = scanComments(line, in_block);
+      // Only a line that starts with '#' can be a directive: the regexes (slow in libstdc++) are
+      // not run on the others.
+      const auto hash = line.find_first_not_of(" \t\f\v\r");
+      const bool directive_ok =
+          scanComments(line, in_block) && hash != std::string::npos && line[hash] == '#';
       std::smatch m;
-      if (directive_ok && std::regex_search(line, version_re)) {
+      if (directive_ok && std::regex_search(line, version_re, kAnchored)) {
         if (!is_top || seen_code)
           throw InputError(unit.name + ":" + std::to_string(line_no) +
                            ": #version must be the first line of the top-level shader" +
@@ -215,11 +222,13 @@ std::string mapCompilerLog(const std::string& log, const std::vector<std::string
   std::ostringstream out;
   for (const auto& line : splitLines(log)) {
     std::smatch m;
-    if (std::regex_search(line, m, mesa))
+    const bool digit = !line.empty() && line[0] >= '0' && line[0] <= '9';
+    const bool word = !line.empty() && (line[0] == 'E' || line[0] == 'W');
+    if (digit && std::regex_search(line, m, mesa, kAnchored))
       out << place(m[1], m[2]) << ":" << m[3] << ": " << m.suffix() << "\n";
-    else if (std::regex_search(line, m, nvidia))
+    else if (digit && std::regex_search(line, m, nvidia, kAnchored))
       out << place(m[1], m[2]) << ": " << m.suffix() << "\n";
-    else if (std::regex_search(line, m, amd))
+    else if (word && std::regex_search(line, m, amd, kAnchored))
       out << place(m[2], m[3]) << ": " << m[1].str() << ": " << m.suffix() << "\n";
     else if (!line.empty())
       out << line << "\n";

@@ -171,7 +171,11 @@ Image loadEnvironment(const std::string& spec, const ImageReadOptions& options) 
     for (float& v : img.pixels) v = static_cast<float>(srgbToLinear(v));
     img.srgb_encoded = false;
   }
-  if (img.height == 6 * img.width) return sixFaceToEquirect(img, spec);
+  if (img.height == 6 * img.width) {
+    Image equirect = sixFaceToEquirect(img, spec);
+    equirect.source_channels = img.source_channels;
+    return equirect;
+  }
   if (img.width != 2 * img.height)
     throw InputError(spec +
                      ": an environment is an equirectangular image of aspect 2:1 or a "

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -19,6 +20,7 @@
 
 #include "io/error.h"
 #include "io/files.h"
+#include "io/image_channels.h"
 
 namespace pbrcheck {
 namespace {
@@ -136,8 +138,8 @@ struct ChannelSource {
   float constant = 0;
 };
 
-// `read` channels were read from the file; the file's alpha (OpenImageIO puts R, G, B, A first)
-// is never taken for colour. An alpha-only file is read as grey.
+// `read` channels were read from the file (io/image_channels.h); its alpha is never taken for
+// colour. An alpha-only file is read as grey.
 std::vector<ChannelSource> channelSources(int read, int alpha, int wanted) {
   std::vector<int> colour;
   for (int c = 0; c < read; ++c)
@@ -241,6 +243,75 @@ Image inDisplayWindow(const Image& data, const OIIO::ImageSpec& spec) {
   return full;
 }
 
+// A multi-part OpenEXR (or any file of several subimages) holds several images: which one is the
+// input is not pbrcheck's to guess (issue 13). Leaves `in` at subimage 0.
+void refuseMultiPart(OIIO::ImageInput& in, const std::string& name) {
+  int parts = 0;
+  std::string list;
+  for (; parts < 1000 && in.seek_subimage(parts, 0); ++parts) {
+    std::string part = in.spec().get_string_attribute("oiio:subimagename");
+    if (part.empty()) part = std::string("#") + std::to_string(parts);
+    if (parts < 8)
+      list += (list.empty() ? "" : ", ") + part;
+    else if (parts == 8)
+      list += ", ...";
+  }
+  (void)in.geterror();  // the failed seek past the last part
+  if (!in.seek_subimage(0, 0)) throw InputError(name + ": cannot read: " + oneLine(in.geterror()));
+  if (parts > 1)
+    throw InputError(name + ": a multi-part image (" + std::to_string(parts) + " parts: " + list +
+                     "): pbrcheck reads one image; extract the part to use (e.g. oiiotool " + name +
+                     " --subimage PART -o OUT.exr)");
+}
+
+// Channels [begin, end) of the current subimage as float. A scanline file of one format is read
+// as stored (into a buffer of its size, then converted here, unless it is float already):
+// OpenImageIO 2.4's conversion path allocates 64 MB whatever the image's size
+// (ImageInput::read_scanlines sizes its chunk by 2^26 bytes over a scanline's), which made every
+// small texture and fuzz input cost that.
+bool readAsFloat(OIIO::ImageInput& in, int begin, int end, float* out) {
+  const OIIO::ImageSpec& spec = in.spec();
+  if (spec.tile_width != 0 || !spec.channelformats.empty())
+    return in.read_image(0, 0, begin, end, OIIO::TypeDesc::FLOAT, out);
+  const auto readStored = [&](void* data) {
+    return in.read_scanlines(0, 0, spec.y, spec.y + spec.height, 0, begin, end,
+                             OIIO::TypeDesc::UNKNOWN, data);
+  };
+  if (spec.format == OIIO::TypeDesc::FLOAT) return readStored(out);
+  const size_t values = static_cast<size_t>(spec.width) * spec.height * (end - begin);
+  std::vector<std::byte> stored(values * spec.format.size());
+  return readStored(stored.data()) &&
+         OIIO::convert_pixel_values(spec.format, stored.data(), OIIO::TypeDesc::FLOAT, out,
+                                    static_cast<int>(values));
+}
+
+// The channels `picked` of the current subimage, interleaved in that order: one read where they
+// are the first ones, else one read a channel (no buffer for the channels not picked).
+std::vector<float> readPicked(OIIO::ImageInput& in, const std::vector<int>& picked,
+                              const std::string& name) {
+  const OIIO::ImageSpec& spec = in.spec();
+  const size_t pixels = static_cast<size_t>(spec.width) * spec.height, n = picked.size();
+  std::vector<float> texels(pixels * n);
+  bool leading = true;
+  for (size_t c = 0; c < n; ++c) leading = leading && picked[c] == static_cast<int>(c);
+  // Some readers (libjpeg's on a truncated file) fill the rest with grey, record the error and
+  // report success.
+  const auto read = [&](int begin, int end, float* out) {
+    if (!readAsFloat(in, begin, end, out) || in.has_error())
+      throw InputError(name + ": corrupt or truncated image: " + oneLine(in.geterror()));
+  };
+  if (leading) {
+    read(0, static_cast<int>(n), texels.data());
+    return texels;
+  }
+  std::vector<float> plane(pixels);
+  for (size_t c = 0; c < n; ++c) {
+    read(picked[c], picked[c] + 1, plane.data());
+    for (size_t i = 0; i < pixels; ++i) texels[i * n + c] = plane[i];
+  }
+  return texels;
+}
+
 }  // namespace
 
 Image readImage(const fs::path& path, const ImageReadOptions& options) {
@@ -255,6 +326,7 @@ Image readImage(const fs::path& path, const ImageReadOptions& options) {
   config.attribute("oiio:UnassociatedAlpha", 1);
   auto in = OIIO::ImageInput::open(name, &config);
   if (!in) throw InputError(name + ": cannot read: " + oneLine(OIIO::geterror()));
+  refuseMultiPart(*in, name);
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.depth != 1)
     throw InputError(name + ": cannot read: a volume image (depth " + std::to_string(spec.depth) +
@@ -266,14 +338,11 @@ Image readImage(const fs::path& path, const ImageReadOptions& options) {
   if (cropped)
     checkSize(name + " (its display window)", spec.full_width, spec.full_height, options);
 
-  const int read = std::min(spec.nchannels, 4);
-  std::vector<float> texels(static_cast<size_t>(spec.width) * spec.height * read);
-  // Some readers (libjpeg's on a truncated file) fill the rest with grey, record the error and
-  // report success.
-  if (!in->read_image(0, 0, 0, read, OIIO::TypeDesc::FLOAT, texels.data()) || in->has_error())
-    throw InputError(name + ": corrupt or truncated image: " + oneLine(in->geterror()));
-  Image image = convertChannels(std::move(texels), spec.width, spec.height, read,
-                                channelSources(read, spec.alpha_channel, options.channels));
+  const ChannelChoice choice = chooseChannels(spec.channelnames, spec.alpha_channel, name);
+  const int read = static_cast<int>(choice.picked.size());
+  Image image = convertChannels(readPicked(*in, choice.picked, name), spec.width, spec.height, read,
+                                channelSources(read, choice.alpha, options.channels));
+  image.source_channels = choice.names;
   if (cropped) image = inDisplayWindow(image, spec);
   const std::string space = spec.get_string_attribute("oiio:ColorSpace");
   const bool integer = spec.format.basetype == OIIO::TypeDesc::UINT8 ||

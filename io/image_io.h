@@ -21,6 +21,9 @@ struct Image {
   // oiio:ColorSpace sRGB, or none: PNG and JPEG): the values are as stored, sRGB-encoded, and a
   // reader that needs radiance decodes them (ibl::loadEnvironment does).
   bool srgb_encoded = false;
+  // Set by readImage: the file's channels the image was read from, in order ("R", "G", "B"; a
+  // layered OpenEXR's "diffuse.R", ...: io/image_channels.h).
+  std::vector<std::string> source_channels;
 
   // width x height x channels zeros.
   static Image zeros(int w, int h, int c) {
@@ -49,13 +52,16 @@ struct ImageReadOptions {
 double srgbToLinear(double v);
 double linearToSrgb(double v);
 
-// Reads any file OpenImageIO reads (.hdr, .exr, .png, .jpg, ...), converted to float: the first
-// subimage at full resolution. 8-bit sRGB files (png/jpg) are returned as stored, with no colour
-// conversion and alpha not premultiplied; the colour space is the caller's choice. Throws
-// InputError with a message that starts with the path and names the problem:
+// Reads any file OpenImageIO reads (.hdr, .exr, .png, .jpg, ...), converted to float, at full
+// resolution; one layer of a layered OpenEXR (io/image_channels.h). 8-bit sRGB files (png/jpg) are
+// returned as stored, with no colour conversion and alpha not premultiplied; the colour space is
+// the caller's choice. Throws InputError with a message that starts with the path and names the
+// problem:
 //   "PATH: cannot read: REASON" (missing file, not an image, unknown format)
 //   "PATH: corrupt or truncated image: REASON" (the header reads but the pixels do not)
 //   "PATH: zero-sized image (W x H)"
+//   "PATH: a multi-part image (N parts: ...)", "PATH: N layers hold colour (...)", "PATH: the
+//   channels are CIE X, Y, Z, not R, G, B"
 //   "PATH: image of W x H is too large (limit ...)", from the header, before reading pixels
 //   "PATH: texel (x, y) channel c is NaN" / "is +Inf" / "is -Inf" / "is negative (-0.5)", the
 //   first bad texel in row-major order.

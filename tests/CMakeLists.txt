@@ -37,6 +37,7 @@ pbrcheck_test(mutation_test mutation_test.cpp)
 pbrcheck_test(bias_test bias_test.cpp)
 pbrcheck_test(light_falloff_test light_falloff_test.cpp)
 pbrcheck_test(image_io_test image_io_test.cpp)
+pbrcheck_test(image_channels_test image_channels_test.cpp)
 pbrcheck_test(chi2_test chi2_test.cpp)
 pbrcheck_test(cli_test cli_test.cpp)
 add_dependencies(cli_test pbrcheck)
@@ -116,6 +117,7 @@ add_dependencies(history_cli_test pbrcheck)
 # Output sets that commit as a whole (io/output_set.h), and the macro bound of the compiler
 # (gpu/macro_expansion.h).
 pbrcheck_test(output_set_test output_set_test.cpp)
+pbrcheck_test(child_process_test child_process_test.cpp)
 pbrcheck_test(output_sets_cli_test output_sets_cli_test.cpp)
 add_dependencies(output_sets_cli_test pbrcheck)
 pbrcheck_test(outputs_cli_test outputs_cli_test.cpp)
@@ -129,8 +131,8 @@ set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations
     white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test chi2_test
     scene_test mesh_test textures_test bench_compare_test paired_ratio_test median_interval_test change_points_test
     history_store_test history_command_test dfg_test cubemap_test irradiance_test
-    environment_test image_io_test progress_test stage_test result_json_test brdf_terms_test
-    brdf_mapping_test output_set_test macro_expansion_test option_parsing_test)
+    environment_test image_io_test image_channels_test progress_test stage_test result_json_test brdf_terms_test
+    brdf_mapping_test output_set_test child_process_test macro_expansion_test option_parsing_test)
 set_tests_properties(${PBRCHECK_UNIT_TESTS} PROPERTIES LABELS unit)
 if(PBRCHECK_SANITIZE)
   # Leaks inside third-party libraries only are suppressed (cmake/lsan.supp).

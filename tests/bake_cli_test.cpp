@@ -5,6 +5,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "io/image_io.h"
 #include "support/assets.h"
 #include "support/fixtures.h"
 #include "support/results.h"
@@ -84,6 +85,25 @@ TEST_F(BakeCli, BadInputExitsWithTwoAndWritesNothing) {
     EXPECT_NE(r.err.find("levels must be in [1, 9] for size 256"), std::string::npos) << r.err;
   }
   EXPECT_FALSE(std::filesystem::exists(path("out")));
+}
+
+// Of a layered OpenEXR the one layer with colour is baked, and bake.json names its channels.
+TEST_F(BakeCli, TheLayerOfALayeredExrIsNamedInBakeJson) {
+  Image layered = Image::zeros(16, 8, 4);
+  for (size_t i = 0; i < layered.pixels.size(); ++i) layered.pixels[i] = (i % 4) == 0 ? 9.0f : 0.5f;
+  writeExr(path("layered.exr"), layered,
+           {.half = false, .channel_names = {"depth.Z", "diffuse.B", "diffuse.G", "diffuse.R"}});
+  const auto r = runPbrcheck("bake " + path("layered.exr") + " -o " + path("out") + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = test::readResult(path("out/bake.json"));
+  EXPECT_EQ(doc.stage("bake")->parameters["source_image"]["channels"],
+            nlohmann::json({"diffuse.R", "diffuse.G", "diffuse.B"}));
+  const auto builtin = runPbrcheck("bake builtin:sky -o " + path("sky") + kSmall + " --quiet");
+  ASSERT_EQ(builtin.exit_code, 0) << builtin.err;
+  EXPECT_TRUE(test::readResult(path("sky/bake.json"))
+                  .stage("bake")
+                  ->parameters["source_image"]["channels"]
+                  .empty());
 }
 
 // A real HDR environment (Poly Haven's rooitou_park, with its 69 000-unit sun) from

@@ -61,17 +61,12 @@ def exr_attribute(name, type_name, value):
     return name.encode() + b"\0" + type_name.encode() + b"\0" + struct.pack("<i", len(value)) + value
 
 
-def exr(width, height, texels, pixel_type=FLOAT, compression=0, lines_per_block=1,
-        data_window=None):
-    """texels[y][x] = (r, g, b), stored uncompressed (compression 0); channels sorted by name:
-    B, G, R. texels None: the header and an offset table of zeros, no pixels (for a header that
-    claims a size; DWAB, compression 9, has 256 lines a block, so the table stays small)."""
-    names = ["B", "G", "R"]
+def exr_header(width, height, names, pixel_type, compression, window, extra=()):
+    """The attributes of one header, each channel in `names` (sorted) of `pixel_type`."""
     chlist = b"".join(n.encode() + b"\0" + struct.pack("<iB3xii", pixel_type, 0, 1, 1)
                       for n in names) + b"\0"
     display = struct.pack("<iiii", 0, 0, width - 1, height - 1)
-    window = data_window or (0, 0, width - 1, height - 1)
-    header = b"".join([
+    return b"".join([
         exr_attribute("channels", "chlist", chlist),
         exr_attribute("compression", "compression", bytes([compression])),
         exr_attribute("dataWindow", "box2i", struct.pack("<iiii", *window)),
@@ -80,7 +75,17 @@ def exr(width, height, texels, pixel_type=FLOAT, compression=0, lines_per_block=
         exr_attribute("pixelAspectRatio", "float", struct.pack("<f", 1.0)),
         exr_attribute("screenWindowCenter", "v2f", struct.pack("<ff", 0.0, 0.0)),
         exr_attribute("screenWindowWidth", "float", struct.pack("<f", 1.0)),
-    ]) + b"\0"
+    ] + list(extra)) + b"\0"
+
+
+def exr(width, height, texels, pixel_type=FLOAT, compression=0, lines_per_block=1,
+        data_window=None, names=None):
+    """texels[y][x] = (r, g, b), stored uncompressed (compression 0); channels sorted by name:
+    B, G, R. texels None: the header and an offset table of zeros, no pixels (for a header that
+    claims a size; DWAB, compression 9, has 256 lines a block, so the table stays small). Other
+    `names` (sorted) each hold the texel's first value."""
+    window = data_window or (0, 0, width - 1, height - 1)
+    header = exr_header(width, height, names or ["B", "G", "R"], pixel_type, compression, window)
     start = b"\x76\x2f\x31\x01" + struct.pack("<i", 2) + header
     if texels is None:
         blocks = max(0, (window[3] - window[1] + lines_per_block) // lines_per_block)
@@ -90,13 +95,37 @@ def exr(width, height, texels, pixel_type=FLOAT, compression=0, lines_per_block=
     lines = []
     for y in range(height):
         data = b"".join(struct.pack(fmt, *[texels[y][x][c] for x in range(width)])
-                        for c in (2, 1, 0))  # B, G, R
+                        for c in ((2, 1, 0) if names is None else [0] * len(names)))  # B, G, R
         lines.append(struct.pack("<ii", y, len(data)) + data)
     offsets_table, position = b"", len(start) + 8 * height
     for line in lines:
         offsets_table += struct.pack("<Q", position)
         position += len(line)
     return start + offsets_table + b"".join(lines)
+
+
+def exr_multipart(width, height, parts, value=0.5):
+    """A multi-part OpenEXR (version flag bit 12): parts = [(name, channel names)], each of float
+    scanlines, uncompressed, every texel `value`. Each header adds name, type and chunkCount; the
+    headers end with an empty one; then each part's offset table; each chunk starts with its part
+    number."""
+    window = (0, 0, width - 1, height - 1)
+    headers = b"".join(exr_header(width, height, names, FLOAT, 0, window, extra=[
+        exr_attribute("chunkCount", "int", struct.pack("<i", height)),
+        exr_attribute("name", "string", name.encode()),
+        exr_attribute("type", "string", b"scanlineimage")]) for name, names in parts) + b"\0"
+    start = b"\x76\x2f\x31\x01" + struct.pack("<i", 2 | 0x1000) + headers
+    chunks = []
+    for part, (_, names) in enumerate(parts):
+        data = struct.pack("<%df" % (width * len(names)), *([value] * (width * len(names))))
+        chunks.append([struct.pack("<iii", part, y, len(data)) + data for y in range(height)])
+    position = len(start) + 8 * height * len(parts)
+    tables = b""
+    for part_chunks in chunks:
+        for chunk in part_chunks:
+            tables += struct.pack("<Q", position)
+            position += len(chunk)
+    return start + tables + b"".join(b"".join(c) for c in chunks)
 
 
 def grey_texels(width, height, value=0.5):
@@ -158,6 +187,12 @@ def main():
                                      lines_per_block=256))
     # A data window with xMax < xMin: no pixels at all.
     write("images/exr_empty_data_window.exr", exr(8, 4, None, data_window=(5, 0, 4, 3)))
+    # CIE XYZ, two colour layers and no unnamed one, two parts: which RGB is meant is not known.
+    write("images/exr_xyz.exr", exr(8, 4, grey_texels(8, 4), names=["X", "Y", "Z"]))
+    write("images/exr_two_layers.exr", exr(8, 4, grey_texels(8, 4), names=[
+        "diffuse.B", "diffuse.G", "diffuse.R", "specular.B", "specular.G", "specular.R"]))
+    write("images/exr_multipart.exr", exr_multipart(8, 4, [("beauty", ["B", "G", "R"]),
+                                                           ("depth", ["Z"])]))
 
     # .png
     rows = noise_rows(64, 32)

@@ -81,7 +81,7 @@ target_link_libraries(pbrcheck_reference PUBLIC glm::glm Boost::headers TBB::tbb
 # io/: errors, files written atomically and output sets committed whole, strict JSON, images,
 # cleanup on exit and helper processes.
 pbrcheck_library(pbrcheck_io io/files.cpp io/json_reader.cpp io/image_io.cpp io/image_channels.cpp
-                 io/output_set.cpp io/exit_cleanup.cpp io/child_process.cpp)
+                 io/exr_header.cpp io/output_set.cpp io/exit_cleanup.cpp io/child_process.cpp)
 target_link_libraries(pbrcheck_io PUBLIC nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 
 # scene/: scene files, --set overrides, the built-in default scene, meshes (UV sphere, glTF through

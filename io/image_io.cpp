@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "io/error.h"
+#include "io/exr_header.h"
 #include "io/files.h"
 #include "io/image_channels.h"
 
@@ -84,52 +85,6 @@ void requireReadable(const fs::path& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(path.string() + ": cannot read: " + std::strerror(errno));
   ::close(fd);
-}
-
-// OpenEXR 3.1 allocates each header attribute at the size the file declares before reading it: a
-// 429-byte file whose string attribute claimed 1.8 GB took 16 s and 1.9 GB to be refused (found by
-// fuzz/environment_fuzzer.cpp). So the declared sizes of an OpenEXR file (magic 76 2f 31 01,
-// whatever its name) are checked against the file first. The header is a list of attributes (name
-// and type NUL-terminated, a little-endian int32 size, the value) ended by an empty name; a
-// multi-part file (version bit 12) has several, ended by an empty header. Anything else malformed
-// is left to OpenEXR, which reports it.
-void checkExrAttributeSizes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char head[8];
-  if (!in.read(reinterpret_cast<char*>(head), sizeof head) ||
-      std::memcmp(head, "\x76\x2f\x31\x01", 4) != 0)
-    return;
-  std::error_code ec;
-  const uintmax_t file_size = fs::file_size(path, ec);
-  if (ec) return;
-  const bool multipart = (head[5] & 0x10) != 0;  // version flags: bit 12 of the little-endian word
-  const auto readName = [&](std::string& out) {  // false where it is not NUL-terminated in time
-    out.clear();
-    for (char c; in.get(c);) {
-      if (c == '\0') return true;
-      if (out.size() == 255) return false;
-      out += c;
-    }
-    return false;
-  };
-  std::string name, type;
-  bool header_empty = true;
-  while (readName(name)) {
-    if (name.empty()) {
-      if (!multipart || header_empty) return;
-      header_empty = true;
-      continue;
-    }
-    header_empty = false;
-    int32_t size = 0;  // little-endian, as the hosts pbrcheck runs on
-    if (!readName(type) || !in.read(reinterpret_cast<char*>(&size), sizeof size)) return;
-    const auto at = static_cast<uintmax_t>(in.tellg());
-    if (size < 0 || static_cast<uintmax_t>(size) > file_size - at)
-      throw InputError(path.string() + ": corrupt or truncated image: OpenEXR attribute \"" + name +
-                       "\" claims " + std::to_string(size) + " bytes, the file has " +
-                       std::to_string(file_size));
-    in.seekg(size, std::ios::cur);
-  }
 }
 
 // Where a result channel comes from: a channel of the file, or a constant where it has none.

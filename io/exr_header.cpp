@@ -1,0 +1,52 @@
+#include "io/exr_header.h"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "io/error.h"
+
+namespace pbrcheck {
+
+void checkExrAttributeSizes(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[8];
+  if (!in.read(reinterpret_cast<char*>(head), sizeof head) ||
+      std::memcmp(head, "\x76\x2f\x31\x01", 4) != 0)
+    return;
+  std::error_code ec;
+  const uintmax_t file_size = fs::file_size(path, ec);
+  if (ec) return;
+  const bool multipart = (head[5] & 0x10) != 0;  // version flags: bit 12 of the little-endian word
+  const auto readName = [&](std::string& out) {  // false where it is not NUL-terminated in time
+    out.clear();
+    for (char c; in.get(c);) {
+      if (c == '\0') return true;
+      if (out.size() == 255) return false;
+      out += c;
+    }
+    return false;
+  };
+  std::string name, type;
+  bool header_empty = true;
+  while (readName(name)) {
+    if (name.empty()) {
+      if (!multipart || header_empty) return;
+      header_empty = true;
+      continue;
+    }
+    header_empty = false;
+    int32_t size = 0;  // little-endian, as the hosts pbrcheck runs on
+    if (!readName(type) || !in.read(reinterpret_cast<char*>(&size), sizeof size)) return;
+    const auto at = static_cast<uintmax_t>(in.tellg());
+    if (size < 0 || static_cast<uintmax_t>(size) > file_size - at)
+      throw InputError(path.string() + ": corrupt or truncated image: OpenEXR attribute \"" + name +
+                       "\" claims " + std::to_string(size) + " bytes, the file has " +
+                       std::to_string(file_size));
+    in.seekg(size, std::ios::cur);
+  }
+}
+
+}  // namespace pbrcheck

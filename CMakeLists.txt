@@ -93,7 +93,7 @@ target_compile_definitions(pbrcheck_scene PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_S
 # gpu/: headless OpenGL 4.5 through EGL, shaders with #include.
 pbrcheck_library(pbrcheck_gpu gpu/context.cpp gpu/shader_source.cpp gpu/program.cpp
                  gpu/shader_library.cpp gpu/watchdog.cpp gpu/gl_faults.cpp
-                 gpu/macro_expansion.cpp)
+                 gpu/macro_expansion.cpp gpu/driver.cpp)
 target_link_libraries(pbrcheck_gpu PUBLIC PkgConfig::EPOXY pbrcheck_io)
 target_compile_definitions(pbrcheck_gpu PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

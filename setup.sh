@@ -19,8 +19,9 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtbb-dev libtinygltf-dev libpcg-cpp-dev
   # the history of benchmark results (pbrcheck history, bench --store sqlite:PATH)
   libsqlite3-dev
-  # headless OpenGL: libepoxy loads GL and EGL; Mesa gives the surfaceless platform and llvmpipe
-  libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri
+  # headless OpenGL: libepoxy loads GL and EGL; Mesa gives the surfaceless platform and llvmpipe,
+  # and lavapipe (mesa-vulkan-drivers) the Vulkan that zink runs on (--driver zink)
+  libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri mesa-vulkan-drivers
   # reports: plots by matplotlib; the browser test opens the report in headless Chromium
   python3 python3-matplotlib chromium fonts-dejavu-core
   # the interactive viewer (pbrcheck view): GLFW, Dear ImGui with its backends, GLX through Mesa;

@@ -83,7 +83,7 @@ int runBake(const BakeOptions& o) {
 
   OutputSet set(o.output, "-o", "pbrcheck bake");         // checked before any work
   const Image env = ibl::loadEnvironment(o.environment);  // input errors before the GPU
-  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
+  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true, .driver = o.gpu.driver});
   if (!o.quiet)
     std::cout << "GPU: " << ctx->info().renderer << " | " << ctx->info().version << " ["
               << ctx->info().platform << "]\n"

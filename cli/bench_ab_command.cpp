@@ -66,7 +66,7 @@ int runBenchAb(const BenchOptions& o) {
                        " does not exist");
   }
 
-  auto ctx = gpu::Context::create({.device = o.gpu.device});
+  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true, .driver = o.gpu.driver});
   std::cout << "GPU: " << ctx->info().renderer << " | " << ctx->info().version << " ["
             << ctx->info().platform << "]\n"
             << std::flush;

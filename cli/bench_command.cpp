@@ -276,7 +276,7 @@ int runBench(const BenchOptions& given) {
   int argc = static_cast<int>(argv.size());
   benchmark::Initialize(&argc, argv.data());
 
-  auto ctx = gpu::Context::create({.device = o.gpu.device});
+  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true, .driver = o.gpu.driver});
   // The benchmarks' renderers go before the context, on every path (a shader that does not
   // compile throws out of a benchmark).
   struct Release {

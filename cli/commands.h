@@ -7,14 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "gpu/driver.h"
 #include "gpu/shader_source.h"
 #include "io/error.h"
 
 namespace pbrcheck::cli {
 
 struct GpuOptions {
-  std::optional<int> device;             // --gpu-device N
-  std::optional<double> shader_timeout;  // --shader-timeout SECONDS (gpu/watchdog.h)
+  std::optional<int> device;                   // --gpu-device N
+  std::optional<double> shader_timeout;        // --shader-timeout SECONDS (gpu/watchdog.h)
+  gpu::Driver driver = gpu::Driver::kDefault;  // --driver llvmpipe|zink (gpu/driver.h)
 };
 void addGpuOptions(CLI::App& sub, GpuOptions& gpu);
 // --shader NAME=FILE: a stand-in for a project shader file (InputError for a bad one).

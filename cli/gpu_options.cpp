@@ -13,6 +13,17 @@ void addGpuOptions(CLI::App& sub, GpuOptions& gpu) {
                  "Run on EGL device N (see `pbrcheck devices`) instead of Mesa's surfaceless "
                  "platform")
       ->check(CLI::NonNegativeNumber);
+  sub.add_option_function<std::string>(
+      "--driver",
+      [&gpu](const std::string& text) {
+        try {
+          gpu.driver = gpu::parseDriver(text, "--driver");
+        } catch (const InputError& e) {
+          throw CLI::ValidationError(e.what());
+        }
+      },
+      "Mesa's OpenGL driver: llvmpipe or zink (OpenGL on Vulkan, over lavapipe without a GPU); "
+      "default $PBRCHECK_DRIVER, else what EGL gives");
   // Parsed here, not by CLI11's NonNegativeNumber: NaN passes that check, and its message for a
   // negative number prints the range up to DBL_MAX in full.
   sub.add_option_function<std::string>(

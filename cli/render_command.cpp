@@ -116,7 +116,7 @@ int runRender(const RenderOptions& o) {
   const auto probes = probesOf(o, scene);
   OutputSet set(o.output, "-o", "pbrcheck render");  // checked before any work
 
-  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
+  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true, .driver = o.gpu.driver});
   check::ResultDocument rendered{"pbrcheck render", check::currentProvenance(ctx->info()), {}, {}};
   if (!o.quiet) reports::printProvenance(std::cout, rendered.provenance);
   render::Renderer renderer(scene, options);

@@ -219,7 +219,7 @@ int runValidate(const ValidateOptions& o) {
   const check::ValidateOptions inputs = stageOptions(o);
   std::optional<OutputSet> set;  // the --out folder, checked before any work
   if (!o.out_dir.empty()) set.emplace(o.out_dir, "--out", "pbrcheck validate");
-  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true});
+  auto ctx = gpu::Context::create({.device = o.gpu.device, .debug = true, .driver = o.gpu.driver});
   check::ResultDocument doc;
   doc.tool = "pbrcheck validate";
   doc.provenance = check::currentProvenance(ctx->info());

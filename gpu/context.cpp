@@ -284,6 +284,8 @@ Context::Context(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Context::~Context() = default;
 
 std::unique_ptr<Context> Context::create(const ContextOptions& options) {
+  const Driver driver = chosenDriver(options.driver);
+  selectDriver(driver);  // before EGL is initialised: Mesa reads the variables then
   requireEgl();
   auto impl = std::make_unique<Impl>();
   openDisplay(*impl, options);
@@ -297,6 +299,9 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   ctx->info_.glsl_version =
       str(reinterpret_cast<const char*>(glGetString(GL_SHADING_LANGUAGE_VERSION)));
   ctx->info_.driver = driverName(raw->display);
+  requireDriver(driver, ctx->info_.renderer, raw->platform);
+  if (driver != Driver::kDefault)
+    ctx->info_.driver = gpu::driverName(driver) + " on " + ctx->info_.driver;
   if (options.debug) {
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);

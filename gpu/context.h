@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "gpu/driver.h"
+
 namespace pbrcheck::gpu {
 
 // OpenGL 4.5 core: compute shaders and SSBOs (4.3) and direct state access (4.5).
@@ -26,8 +28,9 @@ struct EglDevice {
 };
 
 struct ContextOptions {
-  std::optional<int> device;  // EGL device index; surfaceless platform when empty
-  bool debug = true;          // KHR_debug context, messages collected
+  std::optional<int> device;         // EGL device index; surfaceless platform when empty
+  bool debug = true;                 // KHR_debug context, messages collected
+  Driver driver = Driver::kDefault;  // Mesa's llvmpipe or zink (gpu/driver.h); $PBRCHECK_DRIVER
 };
 
 struct DebugMessage {
@@ -40,7 +43,8 @@ struct GpuInfo {
   std::string platform;  // "surfaceless" or "device N"
   std::string renderer, vendor, version, glsl_version;
   // The EGL driver: its name where EGL_MESA_query_driver tells it ("swrast", "zink", ...), and
-  // EGL's vendor and version: "swrast (Mesa Project, EGL 1.5)".
+  // EGL's vendor and version: "swrast (Mesa Project, EGL 1.5)"; after "zink on " or "llvmpipe
+  // on " where --driver chose the Gallium driver.
   std::string driver;
 };
 

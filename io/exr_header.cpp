@@ -4,21 +4,23 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "io/error.h"
 
 namespace pbrcheck {
 
-void checkExrAttributeSizes(const std::filesystem::path& path) {
+std::vector<ExrDeclaredSize> checkExrHeader(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
   std::ifstream in(path, std::ios::binary);
   unsigned char head[8];
   if (!in.read(reinterpret_cast<char*>(head), sizeof head) ||
       std::memcmp(head, "\x76\x2f\x31\x01", 4) != 0)
-    return;
+    return {};
   std::error_code ec;
   const uintmax_t file_size = fs::file_size(path, ec);
-  if (ec) return;
+  if (ec) return {};
+  std::vector<ExrDeclaredSize> sizes;
   const bool multipart = (head[5] & 0x10) != 0;  // version flags: bit 12 of the little-endian word
   const auto readName = [&](std::string& out) {  // false where it is not NUL-terminated in time
     out.clear();
@@ -33,20 +35,31 @@ void checkExrAttributeSizes(const std::filesystem::path& path) {
   bool header_empty = true;
   while (readName(name)) {
     if (name.empty()) {
-      if (!multipart || header_empty) return;
+      if (!multipart || header_empty) return sizes;
       header_empty = true;
       continue;
     }
     header_empty = false;
     int32_t size = 0;  // little-endian, as the hosts pbrcheck runs on
-    if (!readName(type) || !in.read(reinterpret_cast<char*>(&size), sizeof size)) return;
+    if (!readName(type) || !in.read(reinterpret_cast<char*>(&size), sizeof size)) return sizes;
     const auto at = static_cast<uintmax_t>(in.tellg());
     if (size < 0 || static_cast<uintmax_t>(size) > file_size - at)
       throw InputError(path.string() + ": corrupt or truncated image: OpenEXR attribute \"" + name +
                        "\" claims " + std::to_string(size) + " bytes, the file has " +
                        std::to_string(file_size));
+    if ((type == "box2i" && size == 16) || (type == "tiledesc" && size == 9)) {
+      int32_t v[4] = {};
+      if (!in.read(reinterpret_cast<char*>(v), type == "box2i" ? 16 : 8)) return sizes;
+      if (type == "box2i")  // xMin, yMin, xMax, yMax
+        sizes.push_back({name, int64_t{v[2]} - v[0] + 1, int64_t{v[3]} - v[1] + 1});
+      else  // xSize, ySize (unsigned), then the level mode
+        sizes.push_back({name, static_cast<uint32_t>(v[0]), static_cast<uint32_t>(v[1])});
+      in.seekg(size - (type == "box2i" ? 16 : 8), std::ios::cur);
+      continue;
+    }
     in.seekg(size, std::ios::cur);
   }
+  return sizes;
 }
 
 }  // namespace pbrcheck

@@ -41,7 +41,7 @@ std::string oneLine(const std::string& text) {
   return line.empty() ? "unknown error" : line;
 }
 
-std::string sizeText(int width, int height) {
+std::string sizeText(int64_t width, int64_t height) {
   return std::to_string(width) + " x " + std::to_string(height);
 }
 
@@ -54,7 +54,8 @@ void requireShape(const Image& image) {
                                 std::to_string(image.pixels.size()) + " values");
 }
 
-void checkSize(const std::string& name, int width, int height, const ImageReadOptions& options) {
+void checkSize(const std::string& name, int64_t width, int64_t height,
+               const ImageReadOptions& options) {
   if (width < 0 || height < 0)
     throw InputError(name + ": invalid image size (" + sizeText(width, height) + ")");
   if (width == 0 || height == 0)
@@ -62,7 +63,7 @@ void checkSize(const std::string& name, int width, int height, const ImageReadOp
   if (width > options.max_dimension || height > options.max_dimension)
     throw InputError(name + ": image of " + sizeText(width, height) + " is too large (limit " +
                      std::to_string(options.max_dimension) + " pixels a side)");
-  if (int64_t{width} * height > options.max_pixels)
+  if (width * height > options.max_pixels)
     throw InputError(name + ": image of " + sizeText(width, height) + " is too large (limit " +
                      std::to_string(options.max_pixels) + " pixels)");
 }
@@ -275,7 +276,10 @@ Image readImage(const fs::path& path, const ImageReadOptions& options) {
                                 std::to_string(options.channels));
   const std::string name = path.string();
   requireReadable(path);
-  checkExrAttributeSizes(path);
+  for (const ExrDeclaredSize& d : checkExrHeader(path))
+    if (d.width > 0 && d.height > 0)
+      checkSize(d.attribute == "dataWindow" ? name : name + " (its OpenEXR " + d.attribute + ")",
+                d.width, d.height, options);
   // Keep PNG's unassociated alpha as stored: by default OpenImageIO premultiplies colour by it.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);

@@ -125,6 +125,10 @@ add_dependencies(outputs_cli_test pbrcheck)
 pbrcheck_test(macro_expansion_test macro_expansion_test.cpp)
 pbrcheck_test(option_parsing_test option_parsing_test.cpp)
 
+# --driver llvmpipe|zink (gpu/driver.h).
+pbrcheck_test(driver_cli_test driver_cli_test.cpp)
+add_dependencies(driver_cli_test pbrcheck)
+
 # The unit tests: no GPU, no EGL context, no pbrcheck binary (ctest -L unit; what CI runs under
 # AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test

@@ -79,14 +79,15 @@ def exr_header(width, height, names, pixel_type, compression, window, extra=()):
 
 
 def exr(width, height, texels, pixel_type=FLOAT, compression=0, lines_per_block=1,
-        data_window=None, names=None):
+        data_window=None, names=None, extra=(), flags=0):
     """texels[y][x] = (r, g, b), stored uncompressed (compression 0); channels sorted by name:
     B, G, R. texels None: the header and an offset table of zeros, no pixels (for a header that
     claims a size; DWAB, compression 9, has 256 lines a block, so the table stays small). Other
     `names` (sorted) each hold the texel's first value."""
     window = data_window or (0, 0, width - 1, height - 1)
-    header = exr_header(width, height, names or ["B", "G", "R"], pixel_type, compression, window)
-    start = b"\x76\x2f\x31\x01" + struct.pack("<i", 2) + header
+    header = exr_header(width, height, names or ["B", "G", "R"], pixel_type, compression, window,
+                        extra)
+    start = b"\x76\x2f\x31\x01" + struct.pack("<i", 2 | flags) + header
     if texels is None:
         blocks = max(0, (window[3] - window[1] + lines_per_block) // lines_per_block)
         return start + bytes(8 * blocks)
@@ -187,6 +188,12 @@ def main():
                                      lines_per_block=256))
     # A data window with xMax < xMin: no pixels at all.
     write("images/exr_empty_data_window.exr", exr(8, 4, None, data_window=(5, 0, 4, 3)))
+    # Windows and tiles that OpenEXR sizes its buffers by before any pixel: a data window 2^24
+    # pixels wide in a file of a few hundred bytes (found by fuzz_environment_million: over 10 s
+    # under ASan), and 2^17 x 2^17 tiles (version flag bit 9: a single-part tiled file).
+    write("images/exr_wide_data_window.exr", exr(8, 4, None, data_window=(0, 0, 16777222, 0)))
+    write("images/exr_huge_tiles.exr", exr(8, 4, None, flags=0x200, extra=[
+        exr_attribute("tiles", "tiledesc", struct.pack("<IIB", 131072, 131072, 0))]))
     # CIE XYZ, two colour layers and no unnamed one, two parts: which RGB is meant is not known.
     write("images/exr_xyz.exr", exr(8, 4, grey_texels(8, 4), names=["X", "Y", "Z"]))
     write("images/exr_two_layers.exr", exr(8, 4, grey_texels(8, 4), names=[

@@ -48,8 +48,11 @@ if(seconds EQUAL 0)
 else()
   math(EXPR rate "${runs} / ${seconds}")
 endif()
-message("${NAME}: ${runs} executions in ${seconds} s (${rate}/s), "
-        "corpus ${seed_count} seeds -> ${corpus_count} inputs")
+set(summary "${NAME}: ${runs} executions in ${seconds} s (${rate}/s), "
+            "corpus ${seed_count} seeds -> ${corpus_count} inputs")
+string(JOIN "" summary ${summary})
+message("${summary}")
+file(WRITE ${WORK}/summary.txt "${summary}\n")  # kept: ctest shows a passing test's output only with -V
 if(RUNS AND runs LESS RUNS)
   message(FATAL_ERROR "${NAME}: ${runs} executions, short of ${RUNS} within ${SECONDS} s")
 endif()

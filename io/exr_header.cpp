@@ -9,6 +9,25 @@
 #include "io/error.h"
 
 namespace pbrcheck {
+namespace {
+
+// The bytes a channel list takes as OpenEXR reads it (entries of a NUL-terminated name and 16
+// bytes of pixel type, pLinear, reserved and sampling, then an empty name), or 0 where it runs
+// past `value`. OpenEXR reads the list by its entries, not by the attribute's declared size, and
+// goes on from where the list ended: where the two disagree, it reads the next attribute from
+// another place than this check does (found by fuzz_environment_million: an attribute it then
+// read claimed gigabytes).
+size_t channelListBytes(const std::string& value) {
+  for (size_t at = 0; at < value.size();) {
+    const size_t end = value.find('\0', at);
+    if (end == std::string::npos) return 0;
+    if (end == at) return at + 1;  // the empty name that ends the list
+    at = end + 1 + 16;
+  }
+  return 0;
+}
+
+}  // namespace
 
 std::vector<ExrDeclaredSize> checkExrHeader(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
@@ -55,6 +74,18 @@ std::vector<ExrDeclaredSize> checkExrHeader(const std::filesystem::path& path) {
       else  // xSize, ySize (unsigned), then the level mode
         sizes.push_back({name, static_cast<uint32_t>(v[0]), static_cast<uint32_t>(v[1])});
       in.seekg(size - (type == "box2i" ? 16 : 8), std::ios::cur);
+      continue;
+    }
+    if (type == "chlist") {
+      std::string value(static_cast<size_t>(size), '\0');
+      if (!in.read(value.data(), size)) return sizes;
+      const size_t parsed = channelListBytes(value);
+      if (parsed != value.size())
+        throw InputError(path.string() + ": corrupt or truncated image: OpenEXR attribute \"" +
+                         name + "\" declares " + std::to_string(size) +
+                         " bytes, its channel list " +
+                         (parsed == 0 ? std::string("does not end in them")
+                                      : "takes " + std::to_string(parsed)));
       continue;
     }
     in.seekg(size, std::ios::cur);

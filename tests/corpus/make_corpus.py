@@ -194,6 +194,12 @@ def main():
     write("images/exr_wide_data_window.exr", exr(8, 4, None, data_window=(0, 0, 16777222, 0)))
     write("images/exr_huge_tiles.exr", exr(8, 4, None, flags=0x200, extra=[
         exr_attribute("tiles", "tiledesc", struct.pack("<IIB", 131072, 131072, 0))]))
+    # A channel list (55 bytes) declared 8 bytes longer: OpenEXR reads the list by its entries and
+    # the next attribute from where it ended, so the two readings of the header part there (found
+    # by fuzz_environment_million: the attribute OpenEXR then read claimed gigabytes).
+    at = good_exr.index(b"channels\0chlist\0") + len(b"channels\0chlist\0")
+    write("images/exr_channel_list_size.exr", good_exr[:at] + struct.pack("<i", 63) +
+          good_exr[at + 4:at + 4 + 55] + bytes(8) + good_exr[at + 4 + 55:])
     # CIE XYZ, two colour layers and no unnamed one, two parts: which RGB is meant is not known.
     write("images/exr_xyz.exr", exr(8, 4, grey_texels(8, 4), names=["X", "Y", "Z"]))
     write("images/exr_two_layers.exr", exr(8, 4, grey_texels(8, 4), names=[

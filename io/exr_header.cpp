@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/error.h"
@@ -24,6 +25,22 @@ size_t channelListBytes(const std::string& value) {
     if (end == at) return at + 1;  // the empty name that ends the list
     at = end + 1 + 16;
   }
+  return 0;
+}
+
+// The size of a value of a fixed-size OpenEXR type (OpenEXR 3.1, ImfStandardAttributes), 0 for
+// the others. OpenEXR reads such a value by its type and the next attribute right after it,
+// whatever size the file declares (found by fuzz_environment_million: a float declared as 12
+// bytes): the two readings of the header part there.
+int fixedSize(const std::string& type) {
+  static const std::pair<const char*, int> kSizes[] = {
+      {"box2i", 16},   {"box2f", 16}, {"compression", 1}, {"deepImageState", 1}, {"double", 8},
+      {"envmap", 1},   {"float", 4},  {"int", 4},         {"lineOrder", 1},      {"m33f", 36},
+      {"m33d", 72},    {"m44f", 64},  {"m44d", 128},      {"rational", 8},       {"tiledesc", 9},
+      {"timecode", 8}, {"v2i", 8},    {"v2f", 8},         {"v2d", 16},           {"v3i", 12},
+      {"v3f", 12},     {"v3d", 24},   {"keycode", 28},    {"chromaticities", 32}};
+  for (const auto& [name, size] : kSizes)
+    if (type == name) return size;
   return 0;
 }
 
@@ -76,6 +93,10 @@ std::vector<ExrDeclaredSize> checkExrHeader(const std::filesystem::path& path) {
       in.seekg(size - (type == "box2i" ? 16 : 8), std::ios::cur);
       continue;
     }
+    if (const int fixed = fixedSize(type); fixed > 0 && size != fixed)
+      throw InputError(path.string() + ": corrupt or truncated image: OpenEXR attribute \"" + name +
+                       "\" of type " + type + " declares " + std::to_string(size) + " bytes, not " +
+                       std::to_string(fixed));
     if (type == "chlist") {
       std::string value(static_cast<size_t>(size), '\0');
       if (!in.read(value.data(), size)) return sizes;

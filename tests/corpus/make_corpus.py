@@ -200,6 +200,10 @@ def main():
     at = good_exr.index(b"channels\0chlist\0") + len(b"channels\0chlist\0")
     write("images/exr_channel_list_size.exr", good_exr[:at] + struct.pack("<i", 63) +
           good_exr[at + 4:at + 4 + 55] + bytes(8) + good_exr[at + 4 + 55:])
+    # A float attribute declared as 12 bytes: OpenEXR reads 4 and the next attribute after them.
+    at = good_exr.index(b"pixelAspectRatio\0float\0") + len(b"pixelAspectRatio\0float\0")
+    write("images/exr_float_of_12_bytes.exr", good_exr[:at] + struct.pack("<i", 12) +
+          good_exr[at + 4:at + 8] + bytes(8) + good_exr[at + 8:])
     # CIE XYZ, two colour layers and no unnamed one, two parts: which RGB is meant is not known.
     write("images/exr_xyz.exr", exr(8, 4, grey_texels(8, 4), names=["X", "Y", "Z"]))
     write("images/exr_two_layers.exr", exr(8, 4, grey_texels(8, 4), names=[

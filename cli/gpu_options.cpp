@@ -8,34 +8,41 @@
 
 namespace pbrcheck::cli {
 
+namespace {
+
+// `parse` run on the option's text, its InputError made CLI11's, so that the message is the one
+// CLI11 prints for any bad option (and the exit code 2).
+template <typename Parse>
+auto validated(Parse parse) {
+  return [parse](const std::string& text) {
+    try {
+      parse(text);
+    } catch (const InputError& e) {
+      throw CLI::ValidationError(e.what());
+    }
+  };
+}
+
+}  // namespace
+
 void addGpuOptions(CLI::App& sub, GpuOptions& gpu) {
   sub.add_option("--gpu-device", gpu.device,
                  "Run on EGL device N (see `pbrcheck devices`) instead of Mesa's surfaceless "
                  "platform")
       ->check(CLI::NonNegativeNumber);
   sub.add_option_function<std::string>(
-      "--driver",
-      [&gpu](const std::string& text) {
-        try {
-          gpu.driver = gpu::parseDriver(text, "--driver");
-        } catch (const InputError& e) {
-          throw CLI::ValidationError(e.what());
-        }
-      },
+      "--driver", validated([&gpu](const std::string& text) {
+        gpu.driver = gpu::parseDriver(text, "--driver");
+      }),
       "Mesa's OpenGL driver: llvmpipe or zink (OpenGL on Vulkan, over lavapipe without a GPU); "
       "default $PBRCHECK_DRIVER, else what EGL gives");
   // Parsed here, not by CLI11's NonNegativeNumber: NaN passes that check, and its message for a
   // negative number prints the range up to DBL_MAX in full.
   sub.add_option_function<std::string>(
-      "--shader-timeout",
-      [&gpu](const std::string& text) {
-        try {
-          gpu.shader_timeout = gpu::parseShaderTimeout(text, "--shader-timeout");
-        } catch (const InputError& e) {
-          throw CLI::ValidationError(e.what());
-        }
+      "--shader-timeout", validated([&gpu](const std::string& text) {
+        gpu.shader_timeout = gpu::parseShaderTimeout(text, "--shader-timeout");
         gpu::setShaderTimeout(*gpu.shader_timeout);
-      },
+      }),
       "Stop with exit code 2 when compiling a shader or a wait for GPU work lasts longer than "
       "this many seconds (default $PBRCHECK_SHADER_TIMEOUT, else 120; 0 or inf: no limit)");
 }

@@ -12,6 +12,7 @@
 
 #include "io/error.h"
 #include "io/image_io.h"
+#include "support/errors.h"
 #include "support/fixtures.h"
 
 namespace pbrcheck {
@@ -20,14 +21,7 @@ namespace {
 using ::testing::HasSubstr;
 using Names = std::vector<std::string>;
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::errorOf;
 
 // A 3 x 2 image whose channel c holds 10 c + the texel's index: each value says where it came from.
 Image numbered(int channels) {

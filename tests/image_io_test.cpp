@@ -19,6 +19,7 @@
 
 #include "io/error.h"
 #include "io/image_io.h"
+#include "support/errors.h"
 #include "support/fixtures.h"
 
 namespace pbrcheck {
@@ -47,14 +48,7 @@ Image noise(int width, int height, int channels) {
   return image;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::errorOf;
 
 void writeBytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;

@@ -24,6 +24,7 @@
 #include "io/image_io.h"
 #include "scene/mesh.h"
 #include "support/assets.h"
+#include "support/errors.h"
 #include "support/fixtures.h"
 
 namespace pbrcheck::scene {
@@ -249,14 +250,7 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::errorOf;
 
 class GltfFilesTest : public test::TempDirTest {
  protected:

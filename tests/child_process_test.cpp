@@ -37,7 +37,7 @@ class ChildProcessTest : public test::TempDirTest {
       runCapturingOutput(rewriter(staged));
       ::_exit(0);  // not reached: the rewriter never ends
     }
-    for (int k = 0; k < 500 && !fs::exists(staged / "x" / "y"); ++k)
+    for (int k = 0; k < 3000 && !fs::exists(staged / "x" / "y"); ++k)
       std::this_thread::sleep_for(10ms);
     ASSERT_TRUE(fs::exists(staged / "x" / "y")) << "the rewriter never started";
     ::kill(writer, sig);

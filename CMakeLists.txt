@@ -124,16 +124,22 @@ target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrc
 pbrcheck_library(pbrcheck_benchcompare bench/compare.cpp bench/paired_ratio.cpp bench/median_interval.cpp
                  bench/frame_figures.cpp)
 target_link_libraries(pbrcheck_benchcompare PUBLIC pbrcheck_io)
-# bench/history: the history of results in SQLite, and its change points (E-divisive means).
-find_package(SQLite3 REQUIRED)  # libsqlite3-dev
-pbrcheck_library(pbrcheck_history bench/change_points.cpp bench/history_store.cpp)
-target_link_libraries(pbrcheck_history PUBLIC pbrcheck_io Boost::headers SQLite::SQLite3)
+# bench/history: the change points of a benchmark's history (E-divisive means).
+pbrcheck_library(pbrcheck_history bench/change_points.cpp)
+target_link_libraries(pbrcheck_history PUBLIC pbrcheck_io Boost::headers)
 
 # reports/: the result schema (JSON written and read in one place), results on disk and on the
 # terminal.
 pbrcheck_library(pbrcheck_reports reports/term_stats_json.cpp reports/result_json.cpp
                  reports/result_files.cpp reports/terminal.cpp reports/pixel_probe.cpp)
 target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
+# store/: the results store, SQLite (libsqlite3-dev) or PostgreSQL through libpqxx (libpqxx-dev).
+find_package(SQLite3 REQUIRED)
+pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
+pbrcheck_library(pbrcheck_store store/store_url.cpp store/sqlite_connection.cpp
+                 store/postgres_connection.cpp store/schema.cpp store/run_id.cpp
+                 store/results_store.cpp)
+target_link_libraries(pbrcheck_store PUBLIC pbrcheck_reports SQLite::SQLite3 PkgConfig::PQXX)
 # pbrcheck report: the HTML report of result sets, a page builder and one file per section (plots
 # by reports/plots.py, matplotlib).
 pbrcheck_library(pbrcheck_htmlreport reports/html.cpp reports/report_inputs.cpp reports/page.cpp reports/sections.cpp
@@ -142,17 +148,18 @@ pbrcheck_library(pbrcheck_htmlreport reports/html.cpp reports/report_inputs.cpp 
                  reports/section_bench.cpp reports/section_reproduce.cpp reports/html_report.cpp
                  reports/history_input.cpp reports/section_history.cpp)
 target_link_libraries(pbrcheck_htmlreport PUBLIC pbrcheck_reports pbrcheck_benchcompare
-                      pbrcheck_history)
+                      pbrcheck_history pbrcheck_store)
 
 # cli/: the pbrcheck command, and its progress bar (a library of its own for the tests).
 pbrcheck_library(pbrcheck_progress cli/progress.cpp)
 target_link_libraries(pbrcheck_progress PUBLIC pbrcheck_util)
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
                cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp
-               cli/bench_command.cpp cli/bench_ab_command.cpp cli/bench_store.cpp cli/report_command.cpp)
+               cli/bench_command.cpp cli/bench_ab_command.cpp cli/bench_store.cpp cli/report_command.cpp
+               cli/store_options.cpp)
 target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
-target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_htmlreport pbrcheck_framebench pbrcheck_ab pbrcheck_history pbrcheck_progress
-                      CLI11::CLI11)
+target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_htmlreport pbrcheck_framebench pbrcheck_ab pbrcheck_history pbrcheck_store
+                      pbrcheck_progress CLI11::CLI11)
 
 # viewer/: the interactive viewer, `pbrcheck view` (GLFW and Dear ImGui from Debian: libglfw3-dev,
 # libimgui-dev, whose static library holds its GLFW and OpenGL 3 backends). Without them the

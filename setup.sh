@@ -17,8 +17,9 @@ packages=(
   # maths, images, JSON, command line
   libglm-dev libboost-dev libopenimageio-dev openimageio-tools libopenexr-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev libtinygltf-dev libpcg-cpp-dev
-  # the history of benchmark results (pbrcheck history, bench --store sqlite:PATH)
-  libsqlite3-dev
+  # the results store (--store, docs/STORE.md): SQLite, and PostgreSQL through libpqxx; the
+  # server, for the tests that start one
+  libsqlite3-dev libpqxx-dev postgresql
   # headless OpenGL: libepoxy loads GL and EGL; Mesa gives the surfaceless platform and llvmpipe,
   # and lavapipe (mesa-vulkan-drivers) the Vulkan that zink runs on (--driver zink)
   libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri mesa-vulkan-drivers

@@ -5,6 +5,7 @@
 #include "check/result.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/store_options.h"
 #include "gpu/context.h"
 #include "ibl/bake.h"
 #include "ibl/environments.h"
@@ -21,6 +22,7 @@ void addBakeCommand(CLI::App& app, BakeOptions& o) {
       "Bake an environment for image-based lighting on the GPU: the split-sum DFG table, the "
       "GGX-prefiltered levels and the irradiance cube, as EXR files with bake.json");
   addGpuOptions(*sub, o.gpu);
+  addStoreOptions(*sub, o.store);
   sub->add_option("environment", o.environment,
                   "Equirectangular .hdr/.exr (or a six-face EXR strip), or builtin:white, "
                   "builtin:sky, builtin:studio, builtin:gradient")
@@ -111,6 +113,7 @@ int runBake(const BakeOptions& o) {
     std::printf(" ms)\n");
   }
   for (const auto& f : files) std::cout << set.committed(f).string() << "\n";
+  storeRun(o.store, runIdOf(o.store), doc, std::cout);
   return kExitPass;
 }
 

@@ -9,6 +9,7 @@
 #include "cli/bench_store.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/store_options.h"
 #include "gpu/context.h"
 #include "io/error.h"
 #include "io/files.h"
@@ -55,8 +56,6 @@ int runBenchAb(const BenchOptions& o) {
   const gpu::IncludeOptions common = shaderOverrides(o.shaders);
   const bench::AbSide a = bench::loadAbSide(o.ab[0], common);
   const bench::AbSide b = bench::loadAbSide(o.ab[1], common);
-  std::optional<bench::HistoryStore> store;
-  if (!o.store.empty()) store = bench::HistoryStore::open(o.store);
   std::filesystem::path out;
   if (!o.out.empty()) {
     out = std::filesystem::absolute(o.out);
@@ -81,10 +80,9 @@ int runBenchAb(const BenchOptions& o) {
     writeFileAtomic(out, j.dump(2) + "\n");
     std::cout << "Comparison written to " << out.string() << "\n";
   }
-  if (store) {
-    store->write(abRecords(r, runProvenance(o.commit, ctx->info())));
-    std::cout << "Stored in " << o.store << "\n";
-  }
+  const std::string run_id = runIdOf(o.store);
+  storeBench(o.store, run_id, "pbrcheck bench --ab", !r.regressions(),
+             abRecords(r, runProvenance(run_id, o.commit, ctx->info())), std::cout);
   return r.regressions() ? kExitCheckFailed : kExitPass;
 }
 

@@ -16,11 +16,11 @@
 #include "bench/calibration.h"
 #include "bench/compare.h"
 #include "bench/frame_benchmarks.h"
-#include "bench/history_store.h"
 #include "cli/bench_filter.h"
 #include "cli/bench_store.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/store_options.h"
 #include "gpu/context.h"
 #include "io/error.h"
 #include "io/exit_cleanup.h"
@@ -216,9 +216,7 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
   sub->add_option("--confidence", o.confidence,
                   "--ab: the confidence level of the intervals (default 0.95)")
       ->check(CLI::Range(0.5, 0.999));
-  sub->add_option("--store", o.store,
-                  "Also write the run's figures into a history store: sqlite:PATH (pbrcheck "
-                  "history, report --store)");
+  addStoreOptions(*sub, o.store);
   sub->add_option("--commit", o.commit,
                   "The commit the stored rows are of (default: pbrcheck's own build commit)");
   sub->add_option("--bake-size", o.bake_size, "Face size of the environment's bake (default 256)");
@@ -246,8 +244,6 @@ int runBench(const BenchOptions& given) {
     baseline = bench::readBenchmarkJson(o.baseline);
     checkBaselineSettings(o);
   }
-  std::optional<bench::HistoryStore> store;
-  if (!o.store.empty()) store = bench::HistoryStore::open(o.store);
   bench::FrameBenchOptions options;
   options.bake_size = o.bake_size;
   options.median_interval = o.repetitions >= 6;
@@ -314,12 +310,11 @@ int runBench(const BenchOptions& given) {
   bench::printFrameSummary(std::cout, runs);
   if (!file.destination.empty())
     std::cout << "Run written to " << file.destination.string() << "\n";
-  if (store) {
-    store->write(matrixRecords(runs, runProvenance(o.commit, ctx->info())));
-    std::cout << "Stored in " << o.store << "\n";
-  }
-  if (o.baseline.empty()) return kExitPass;
-  return compareWithBaseline(o, baseline, runs);
+  const int rc = o.baseline.empty() ? kExitPass : compareWithBaseline(o, baseline, runs);
+  const std::string run_id = runIdOf(o.store);
+  storeBench(o.store, run_id, "pbrcheck bench", rc == kExitPass,
+             matrixRecords(runs, runProvenance(run_id, o.commit, ctx->info())), std::cout);
+  return rc;
 }
 
 }  // namespace pbrcheck::cli

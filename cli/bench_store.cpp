@@ -1,7 +1,5 @@
 #include "cli/bench_store.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <nlohmann/json.hpp>
 
@@ -20,9 +18,9 @@ std::string utcNow() {
   return s;
 }
 
-bench::BenchRecord record(const RunProvenance& p, const std::string& name, const char* clock,
+store::BenchRecord record(const RunProvenance& p, const std::string& name, const char* clock,
                           const bench::MedianInterval& m) {
-  bench::BenchRecord r;
+  store::BenchRecord r;
   r.run_id = p.run_id;
   r.benchmark = name;
   r.commit = p.commit;
@@ -39,21 +37,20 @@ bench::BenchRecord record(const RunProvenance& p, const std::string& name, const
 
 }  // namespace
 
-RunProvenance runProvenance(const std::string& commit, const gpu::GpuInfo& gpu) {
+RunProvenance runProvenance(const std::string& run_id, const std::string& commit,
+                            const gpu::GpuInfo& gpu) {
   RunProvenance p;
   p.date = utcNow();
-  // Unique per run: the date to the second, the process and the monotonic clock's nanoseconds.
-  p.run_id = p.date + "-" + std::to_string(::getpid()) + "-" +
-             std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+  p.run_id = run_id;
   p.commit = commit.empty() ? util::buildInfo().commit : commit;
   p.gpu = gpu.renderer;
   p.driver = gpu.version;
   return p;
 }
 
-std::vector<bench::BenchRecord> matrixRecords(
+std::vector<store::BenchRecord> matrixRecords(
     const std::map<std::string, bench::BenchmarkRuns>& runs, const RunProvenance& p) {
-  std::vector<bench::BenchRecord> out;
+  std::vector<store::BenchRecord> out;
   for (const auto& [name, run] : runs) {
     std::vector<double> ms;
     for (double ns : run.real_ns) ms.push_back(ns / 1e6);
@@ -64,10 +61,10 @@ std::vector<bench::BenchRecord> matrixRecords(
   return out;
 }
 
-std::vector<bench::BenchRecord> abRecords(const bench::AbResult& r, const RunProvenance& p) {
-  std::vector<bench::BenchRecord> out;
+std::vector<store::BenchRecord> abRecords(const bench::AbResult& r, const RunProvenance& p) {
+  std::vector<store::BenchRecord> out;
   for (const auto& c : r.cases) {
-    bench::BenchRecord rec = record(p, "ab:" + c.name, bench::name(r.clock), c.b_ms);
+    store::BenchRecord rec = record(p, "ab:" + c.name, bench::name(r.clock), c.b_ms);
     rec.statistics_json = nlohmann::json{
         {"a_ms", c.a_ms.median},
         {"ratio", c.ratio.estimate},

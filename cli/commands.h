@@ -23,8 +23,16 @@ void addGpuOptions(CLI::App& sub, GpuOptions& gpu);
 void addShaderOption(CLI::App& sub, std::vector<std::string>& shaders);
 gpu::IncludeOptions shaderOverrides(const std::vector<std::string>& shaders);
 
+// --store URL, --run-id ID (cli/store_options.cpp): where a run's results also go, as what.
+struct StoreOptions {
+  std::string url;     // sqlite:PATH or postgresql://... (store/store_url.h); empty: none
+  std::string run_id;  // empty: store::newRunId()
+};
+void addStoreOptions(CLI::App& sub, StoreOptions& store);
+
 struct ValidateOptions {
   GpuOptions gpu;
+  StoreOptions store;
   std::string sweep_file;
   std::optional<int64_t> count;
   std::string json_file;
@@ -49,6 +57,7 @@ int runValidate(const ValidateOptions& options);
 
 struct BakeOptions {
   GpuOptions gpu;
+  StoreOptions store;
   std::string environment;  // a file or builtin:NAME
   std::string output;
   int size = 256, levels = 5, samples = 1024;
@@ -65,6 +74,7 @@ int runBake(const BakeOptions& options);
 
 struct RenderOptions {
   GpuOptions gpu;
+  StoreOptions store;
   std::string scene_file;  // empty: the built-in default scene
   std::string output;
   std::vector<std::string> sets;
@@ -80,6 +90,7 @@ int runRender(const RenderOptions& options);
 
 struct BenchOptions {
   GpuOptions gpu;
+  StoreOptions store;
   std::string filter;
   bool quick = false;   // --quick: the map cases at r0.50 640x360 and every map at each resolution
   int repetitions = 6;  // the fewest with a 95% interval of the median
@@ -94,7 +105,7 @@ struct BenchOptions {
   double max_seconds = 60.0, confidence = 0.95;
   int min_pairs = 20;
   std::string clock = "auto";
-  std::string store, commit;  // --store sqlite:PATH, --commit LABEL (the rows' commit)
+  std::string commit;  // --commit LABEL (the stored rows' commit)
 };
 // `bench --ab OLD NEW` (cli/bench_ab_command.cpp).
 int runBenchAb(const BenchOptions& options);

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "bench/change_points.h"
-#include "bench/history_store.h"
 #include "io/error.h"
+#include "store/results_store.h"
 
 namespace pbrcheck::cli {
 namespace {
@@ -25,9 +25,9 @@ std::string shortCommit(const std::string& commit) {
 }
 
 void printSeries(std::ostream& out, const std::string& name,
-                 const std::vector<bench::BenchRecord>& runs,
+                 const std::vector<store::BenchRecord>& runs,
                  const bench::ChangePointOptions& options) {
-  const bench::BenchRecord& last = runs.back();
+  const store::BenchRecord& last = runs.back();
   out << name << ": " << runs.size() << (runs.size() == 1 ? " run" : " runs") << ", last "
       << format("%.3f ms [%.3f, %.3f]", last.estimate_ms, last.low_ms, last.high_ms) << " ("
       << last.clock << ", " << last.date << ")\n";
@@ -66,15 +66,15 @@ void addHistoryCommand(CLI::App& app, HistoryOptions& o) {
 }
 
 int runHistory(const HistoryOptions& o) {
-  const auto store = bench::HistoryStore::open(o.store);
-  const auto names = store.benchmarks(o.filter);
+  const auto results = store::ResultsStore::open(o.store, store::ResultsStore::Open::existing);
+  const auto names = results.benchmarks(o.filter);
   if (names.empty()) {
-    std::cout << "history " << store.path() << ": no series"
+    std::cout << "history " << results.shown() << ": no series"
               << (o.filter.empty() ? "" : " matches --filter " + o.filter) << "\n";
     return kExitPass;
   }
   const bench::ChangePointOptions options{.alpha = o.alpha, .min_segment = o.min_segment};
-  for (const auto& name : names) printSeries(std::cout, name, store.series(name), options);
+  for (const auto& name : names) printSeries(std::cout, name, results.series(name), options);
   return kExitPass;
 }
 

@@ -6,6 +6,7 @@
 #include "check/frame_stage.h"
 #include "check/result.h"
 #include "cli/commands.h"
+#include "cli/store_options.h"
 #include "gpu/context.h"
 #include "io/error.h"
 #include "io/files.h"
@@ -24,6 +25,7 @@ void addRenderCommand(CLI::App& app, RenderOptions& o) {
       "Render a scene headless with the production shaders: the linear frame (EXR) and the "
       "display frame (PNG); with --check, every pixel recomputed by the reference");
   addGpuOptions(*sub, o.gpu);
+  addStoreOptions(*sub, o.store);
   sub->add_option("scene", o.scene_file, "Scene file (JSON); the built-in default scene otherwise");
   sub->add_option("-o,--output", o.output, "Output folder (created if missing)")->required();
   sub->add_option("--set", o.sets,
@@ -126,6 +128,7 @@ int runRender(const RenderOptions& o) {
   rendered.gl_messages = ctx->takeDebugMessages();
   auto files = reports::writeResultFolder(set.staging(), rendered, "render.json");
   int exit_code = kExitPass;
+  std::optional<check::ResultDocument> checked_doc;
   if (o.check || !probes.empty()) {
     const render::Frame recorded = renderer.renderRecorded();
     check::ResultDocument checked = checkRendered(renderer, recorded, rendered.provenance);
@@ -136,6 +139,7 @@ int runRender(const RenderOptions& o) {
     for (const auto& [x, y] : probes)
       reports::printPixelRecord(std::cout, recorded, renderer, x, y);
     if (!checked.pass()) exit_code = kExitCheckFailed;
+    checked_doc = std::move(checked);
   }
   set.commit();  // the frame with its check, as one set
   if (!o.quiet)
@@ -143,6 +147,10 @@ int runRender(const RenderOptions& o) {
         "Frame %d x %d, %zu triangles: %.1f ms (wall time to glFinish, after a warm-up frame)\n",
         frame.width, frame.height, renderer.triangles(), frame.gpu_ms);
   for (const auto& f : files) std::cout << set.committed(f).string() << "\n";
+  // The frame as run ID, its check as ID:check (docs/STORE.md).
+  const std::string run_id = runIdOf(o.store);
+  storeRun(o.store, run_id, rendered, std::cout);
+  if (checked_doc) storeRun(o.store, run_id + ":check", *checked_doc, std::cout);
   return exit_code;
 }
 

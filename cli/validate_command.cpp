@@ -9,6 +9,7 @@
 #include "check/validate.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/store_options.h"
 #include "gpu/context.h"
 #include "ibl/environments.h"
 #include "io/error.h"
@@ -146,6 +147,7 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
       "Cross-check the GLSL BRDF on the GPU against the double-precision reference over a "
       "material and direction sweep");
   addGpuOptions(*sub, o.gpu);
+  addStoreOptions(*sub, o.store);
   sub->add_option("--sweep", o.sweep_file,
                   "Sweep description (JSON); the built-in default otherwise (--print-sweep)");
   sub->add_option("--count", o.count, "Configurations in the sweep (overrides the file)")
@@ -241,6 +243,7 @@ int runValidate(const ValidateOptions& o) {
     set->commit();
   }
   reports::printVerdict(out, "validate", doc);
+  storeRun(o.store, runIdOf(o.store), doc, out);
   return doc.pass() ? kExitPass : kExitCheckFailed;
 }
 

@@ -33,7 +33,7 @@ TEST_F(HistoryCli, FindsTheStepInASeriesStoredByRealRuns) {
         store + " --commit c" + std::to_string(run) +
         (run > 5 ? " --shader ibl/pixel_color.glsl=" + slow : std::string()));
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-    ASSERT_NE(r.out.find("Stored in"), std::string::npos) << r.out;
+    ASSERT_NE(r.out.find("Stored as run "), std::string::npos) << r.out;
   }
   const auto h = runPbrcheck("history --store " + store + " --filter '^Frame/all/'");
   ASSERT_EQ(h.exit_code, 0) << h.out << h.err;

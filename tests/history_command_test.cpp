@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <random>
 
-#include "bench/history_store.h"
 #include "cli/history_command.h"
 #include "io/error.h"
+#include "store/results_store.h"
 
 namespace pbrcheck::cli {
 namespace {
@@ -28,7 +28,7 @@ std::string storeWithAStep() {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string url = "sqlite:" + (dir / "h.db").string();
-  auto store = bench::HistoryStore::open(url);
+  auto store = store::ResultsStore::open(url);
   std::mt19937_64 rng(1);
   std::normal_distribution<double> noise(0.0, 0.1);
   const auto point = [&](double level) {
@@ -44,11 +44,12 @@ std::string storeWithAStep() {
     std::snprintf(run, sizeof run, "run%d", 100 + i);
     std::snprintf(commit, sizeof commit, "c%d", i);
     const auto rec = [&](const std::string& name, double ms) {
-      return bench::BenchRecord{run,   name, commit,    date,      "llvmpipe", "Mesa",
+      return store::BenchRecord{run,   name, commit,    date,      "llvmpipe", "Mesa",
                                 "cpu", ms,   0.97 * ms, 1.03 * ms, 25,         "{}"};
     };
-    store.write({rec("Frame/all/r0.50/640x360", point(i >= 20 ? 10.5 : 10.0)),
-                 rec("Frame/none/r0.50/640x360", point(8.0))});
+    store.writeBench(run, "pbrcheck bench", "", true,
+                     {rec("Frame/all/r0.50/640x360", point(i >= 20 ? 10.5 : 10.0)),
+                      rec("Frame/none/r0.50/640x360", point(8.0))});
   }
   return url;
 }

@@ -17,7 +17,7 @@
 #include <regex>
 #include <string>
 
-#include "bench/history_store.h"
+#include "store/results_store.h"
 #include "support/run_command.h"
 
 namespace pbrcheck {
@@ -45,7 +45,7 @@ class ReportHistory : public ::testing::Test {
     root_ = fs::temp_directory_path() / ("pbrcheck_report_history_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
-    auto store = bench::HistoryStore::open(url());
+    auto store = store::ResultsStore::open(url());
     std::mt19937_64 rng(7);
     std::normal_distribution<double> noise(0.0, 0.025);
     for (int i = 0; i < 30; ++i) {
@@ -55,10 +55,11 @@ class ReportHistory : public ::testing::Test {
       std::snprintf(commit, sizeof commit, "c%d", i);
       const auto rec = [&](const std::string& name, double level) {
         const double ms = level * (1.0 + noise(rng));
-        return bench::BenchRecord{run,   name, commit,    date,      "llvmpipe", "Mesa",
+        return store::BenchRecord{run,   name, commit,    date,      "llvmpipe", "Mesa",
                                   "cpu", ms,   0.97 * ms, 1.03 * ms, 25,         "{}"};
       };
-      store.write({rec(kStep, i >= 15 ? 12.0 : 10.0), rec(kFlat, 8.0)});
+      store.writeBench(run, "pbrcheck bench", "", true,
+                       {rec(kStep, i >= 15 ? 12.0 : 10.0), rec(kFlat, 8.0)});
     }
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }

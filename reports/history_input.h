@@ -1,4 +1,4 @@
-// The history store `pbrcheck report --store sqlite:PATH` reads (bench/history_store.h, written by
+// The history store `pbrcheck report --store sqlite:PATH` reads (store/results_store.h, written by
 // bench --store): the series it holds, each benchmark's runs in date order, read once with the
 // report's other inputs (reports/report_inputs.h), so that a bad store is refused before anything
 // is written.
@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "bench/history_store.h"
+#include "store/results_store.h"
 
 namespace pbrcheck::reports {
 
 struct HistorySeries {
   std::string benchmark;
-  std::vector<bench::BenchRecord> runs;  // HistoryStore::series: in date order, then run_id
+  std::vector<store::BenchRecord> runs;  // HistoryStore::series: in date order, then run_id
 };
 
 struct HistoryInput {

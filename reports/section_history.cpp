@@ -43,7 +43,7 @@ std::string stepLabel(const bench::ChangePoint& c) {
 
 // The runs numbered from 1; a tick every so many runs and one at the last (instead of the tick
 // before it where that is close), each labelled "commit\ndate".
-nlohmann::json runTicks(const std::vector<bench::BenchRecord>& runs) {
+nlohmann::json runTicks(const std::vector<store::BenchRecord>& runs) {
   const int n = static_cast<int>(runs.size());
   const int every = std::max(1, (n + kMostTicks - 1) / kMostTicks);
   std::vector<int> ticks;

@@ -138,7 +138,7 @@ find_package(SQLite3 REQUIRED)
 pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
 pbrcheck_library(pbrcheck_store store/store_url.cpp store/sqlite_connection.cpp
                  store/postgres_connection.cpp store/schema.cpp store/run_id.cpp
-                 store/results_store.cpp)
+                 store/results_store.cpp store/run_select.cpp)
 target_link_libraries(pbrcheck_store PUBLIC pbrcheck_reports SQLite::SQLite3 PkgConfig::PQXX)
 # pbrcheck report: the HTML report of result sets, a page builder and one file per section (plots
 # by reports/plots.py, matplotlib).
@@ -146,7 +146,8 @@ pbrcheck_library(pbrcheck_htmlreport reports/html.cpp reports/report_inputs.cpp 
                  reports/section_summary.cpp reports/section_equivalence.cpp
                  reports/section_ibl.cpp reports/section_mutants.cpp reports/section_frames.cpp
                  reports/section_bench.cpp reports/section_reproduce.cpp reports/html_report.cpp
-                 reports/history_input.cpp reports/section_history.cpp)
+                 reports/history_input.cpp reports/section_history.cpp
+                 reports/store_sets.cpp reports/section_fleet.cpp)
 target_link_libraries(pbrcheck_htmlreport PUBLIC pbrcheck_reports pbrcheck_benchcompare
                       pbrcheck_history pbrcheck_store)
 

@@ -44,7 +44,7 @@ RunProvenance runProvenance(const std::string& run_id, const std::string& commit
   p.run_id = run_id;
   p.commit = commit.empty() ? util::buildInfo().commit : commit;
   p.gpu = gpu.renderer;
-  p.driver = gpu.version;
+  p.driver = gpu.driver;  // the EGL driver, as a result document's provenance has it
   return p;
 }
 

@@ -119,7 +119,8 @@ int runDevices(const DevicesOptions& options);
 struct ReportOptions {
   std::vector<std::string> results;
   std::string out;
-  std::string store, filter;  // --store sqlite:PATH (the History section), --filter RE
+  std::string store, filter;  // --store URL (its runs, its History section), --filter RE
+  std::string select;         // --select EXPR: the store's runs to show (store/run_select.h)
   bool quiet = false;
 };
 void addReportCommand(CLI::App& app, ReportOptions& options);

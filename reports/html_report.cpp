@@ -60,11 +60,14 @@ void drawPlots(const Page& page, const fs::path& dir) {
 
 // The page, section by section, into `dir`: the result sets' sections, then the history's.
 ReportOutcome writePage(const std::vector<ResultSet>& sets,
-                        const std::optional<HistoryInput>& history, const fs::path& dir) {
+                        const std::optional<HistoryInput>& history, const fs::path& dir,
+                        bool fleet) {
   const Runs runs{sets};
   Page page(dir);
   SummaryCounts counts;
-  if (!sets.empty()) {
+  if (fleet) {
+    counts = fleetSection(page, runs);
+  } else if (!sets.empty()) {
     counts = summarySection(page, runs);
     equivalenceSection(page, runs);
     iblSection(page, runs);
@@ -73,9 +76,10 @@ ReportOutcome writePage(const std::vector<ResultSet>& sets,
     benchSection(page, runs);
   }
   if (history) historySection(page, *history);
-  if (!sets.empty()) reproduceSection(page, runs);
+  if (!sets.empty() && !fleet) reproduceSection(page, runs);
   drawPlots(page, dir);
   std::string subtitle = sets.empty() ? "history of " + history->store
+                         : fleet      ? std::to_string(sets.size()) + " GPUs and drivers"
                          : runs.comparing()
                              ? "A: " + sets[0].label + "  against  B: " + sets[1].label
                              : sets[0].label;
@@ -96,14 +100,14 @@ void checkPlotsScript() {
 fs::path plotsScript() { return gpu::shaderRoot() / "reports" / "plots.py"; }
 
 ReportOutcome writeReport(const std::vector<ResultSet>& runs, const fs::path& dir_in,
-                          const std::optional<HistoryInput>& history) {
-  if ((runs.empty() && !history) || runs.size() > 2)
+                          const std::optional<HistoryInput>& history, bool fleet) {
+  if (runs.empty() && !history)
     throw InputError(
-        "report: give one result set, or two to compare (A, then B), or a history store "
+        "report: give one result set, two to compare (A, then B), more for a fleet, or a store "
         "(--store)");
   checkPlotsScript();
   OutputSet set(dir_in.string(), "-o", "pbrcheck report");  // replaces only a set pbrcheck wrote
-  ReportOutcome outcome = writePage(runs, history, set.staging());
+  ReportOutcome outcome = writePage(runs, history, set.staging(), fleet || runs.size() > 2);
   set.commit();
   const fs::path dir = set.destination();
   outcome.index = dir / "index.html";

@@ -22,6 +22,10 @@ table { border-collapse: collapse; margin: 8px 0; font-size: 13px; }
 th, td { border: 1px solid #dde0e6; padding: 3px 8px; text-align: left; vertical-align: top; }
 th { background: #f0f2f5; }
 td.pass { color: #16743a; font-weight: bold; } td.fail { color: #b3261e; font-weight: bold; }
+td.heat0 { background: #e8f5e9; } td.heat1 { background: #c8e6c9; } td.heat2 { background: #dcedc8; }
+td.heat3 { background: #f0f4c3; } td.heat4 { background: #fff9c4; } td.heat5 { background: #ffecb3; }
+td.heat6 { background: #ffe0b2; } td.heat7 { background: #ffccbc; } td.heat8 { background: #ffab91; }
+td.heat9 { background: #ef9a9a; } td.differs { background: #fff3cd; }
 p.verdict { font-size: 16px; font-weight: bold; } p.verdict.pass { color: #16743a; } p.verdict.fail { color: #b3261e; }
 p.note { color: #5b6270; font-size: 12px; }
 .row { display: flex; flex-wrap: wrap; gap: 12px; align-items: flex-start; }

@@ -108,6 +108,11 @@ check::Provenance ResultSet::provenance() const {
     p.build.version = get("pbrcheck");
     p.invocation = {get("command"), get("date"), get("machine")};
   }
+  if (!stored_bench.empty()) {
+    const store::BenchRecord& r = stored_bench.front();
+    p.gpu.renderer = r.gpu, p.gpu.driver = r.driver, p.build.commit = r.commit;
+    p.invocation.date = r.date;
+  }
   return p;
 }
 

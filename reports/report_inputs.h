@@ -18,6 +18,7 @@
 
 #include "bench/compare.h"
 #include "check/result.h"
+#include "store/bench_record.h"
 
 namespace pbrcheck::reports {
 
@@ -39,6 +40,10 @@ struct ResultSet {
   std::string label;  // the argument as given
   std::optional<ResultFile> validate, render, render_check, bake;
   std::optional<BenchFile> bench;
+  // Read from a results store (reports/store_sets.h): the documents have no folder (their images
+  // are not at hand), and a bench run is its stored medians with their intervals.
+  bool from_store = false;
+  std::vector<store::BenchRecord> stored_bench;
 
   // The result documents of the set, in the order validate, render, render --check, bake.
   std::vector<const ResultFile*> documents() const;

@@ -47,6 +47,8 @@ void mutantsSection(Page& page, const Runs& runs);
 void framesSection(Page& page, const Runs& runs);
 void benchSection(Page& page, const Runs& runs);
 void reproduceSection(Page& page, const Runs& runs);
+// Three or more sets, or a store's selection (reports/section_fleet.cpp): a column per set.
+SummaryCounts fleetSection(Page& page, const Runs& runs);
 // Each series of a history store: its trend, interval and change points (bench/change_points.h).
 void historySection(Page& page, const HistoryInput& history);
 

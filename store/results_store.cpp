@@ -9,6 +9,7 @@
 #include "io/error.h"
 #include "reports/result_json.h"
 #include "store/schema.h"
+#include "util/provenance.h"
 
 namespace pbrcheck::store {
 namespace {
@@ -116,7 +117,8 @@ void ResultsStore::writeRun(const std::string& run_id, const std::string& shard,
 void ResultsStore::writeBench(const std::string& run_id, const std::string& tool,
                               const std::string& shard, bool pass,
                               const std::vector<BenchRecord>& records) {
-  RunSummary run{run_id, tool, "", "", "", "", "", shard, pass};
+  // This process's machine, as a result document's provenance has it.
+  RunSummary run{run_id, tool, "", "", util::invocation().machine, "", "", shard, pass};
   if (!records.empty()) {
     const BenchRecord& r = records.front();
     run.date = r.date, run.commit = r.commit, run.gpu = r.gpu, run.driver = r.driver;
@@ -178,17 +180,32 @@ std::vector<std::string> ResultsStore::benchmarks(const std::string& filter) con
   return names;
 }
 
-std::vector<BenchRecord> ResultsStore::series(const std::string& benchmark) const {
+// `column` is one of this file's names, never the caller's text.
+std::vector<BenchRecord> ResultsStore::benchRows(const std::string& column,
+                                                 const std::string& value) const {
   std::vector<BenchRecord> out;
   db_->query(
       "SELECT run_id, benchmark, commit_id, date, gpu, driver, clock, estimate_ms, low_ms, "
-      "high_ms, samples, statistics_json FROM bench_results WHERE benchmark = $1",
-      {benchmark}, [&](const Row& r) {
+      "high_ms, samples, statistics_json FROM bench_results WHERE " +
+          column + " = $1",
+      {value}, [&](const Row& r) {
         out.push_back({r.text(0), r.text(1), r.text(2), r.text(3), r.text(4), r.text(5), r.text(6),
                        r.real(7), r.real(8), r.real(9), static_cast<int>(r.integer(10)),
                        r.text(11)});
       });
+  return out;
+}
+
+std::vector<BenchRecord> ResultsStore::series(const std::string& benchmark) const {
+  std::vector<BenchRecord> out = benchRows("benchmark", benchmark);
   sortByDate(out);
+  return out;
+}
+
+std::vector<BenchRecord> ResultsStore::benchRun(const std::string& run_id) const {
+  std::vector<BenchRecord> out = benchRows("run_id", run_id);
+  std::sort(out.begin(), out.end(),
+            [](const BenchRecord& a, const BenchRecord& b) { return a.benchmark < b.benchmark; });
   return out;
 }
 

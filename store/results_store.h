@@ -40,8 +40,9 @@ class ResultsStore {
   // A run of validate, bake or render. InputError where `run_id` is a run of another tool.
   void writeRun(const std::string& run_id, const std::string& shard,
                 const check::ResultDocument& document);
-  // A run of bench (`tool` "pbrcheck bench" or "pbrcheck bench --ab"): its rows replace any the
-  // run had. Every record carries `run_id`.
+  // A run of bench (`tool` "pbrcheck bench" or "pbrcheck bench --ab") on this machine: its rows
+  // replace any the run had. Every record carries `run_id`; the first's date, commit, GPU and
+  // driver are the run's.
   void writeBench(const std::string& run_id, const std::string& tool, const std::string& shard,
                   bool pass, const std::vector<BenchRecord>& records);
 
@@ -56,12 +57,15 @@ class ResultsStore {
   std::vector<std::string> benchmarks(const std::string& filter_regex = "") const;
   // The runs of one benchmark in date order, then run_id.
   std::vector<BenchRecord> series(const std::string& benchmark) const;
+  // The benchmarks of one bench run, by name.
+  std::vector<BenchRecord> benchRun(const std::string& run_id) const;
 
   const std::string& shown() const { return db_->shown(); }
 
  private:
   explicit ResultsStore(std::unique_ptr<Connection> db) : db_(std::move(db)) {}
   void writeRunRow(const RunSummary& run, const std::string& document);
+  std::vector<BenchRecord> benchRows(const std::string& column, const std::string& value) const;
   std::unique_ptr<Connection> db_;
 };
 

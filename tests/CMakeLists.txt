@@ -79,10 +79,15 @@ target_link_libraries(change_points_test PRIVATE pbrcheck_history)
 pbrcheck_test(results_store_test results_store_test.cpp support/postgres_server.cpp)
 target_link_libraries(results_store_test PRIVATE pbrcheck_store)
 target_include_directories(results_store_test PRIVATE ${CMAKE_SOURCE_DIR})
+pbrcheck_test(run_select_test run_select_test.cpp)
+target_link_libraries(run_select_test PRIVATE pbrcheck_store)
+target_include_directories(run_select_test PRIVATE ${CMAKE_SOURCE_DIR})
 pbrcheck_test(store_cli_test store_cli_test.cpp support/postgres_server.cpp)
 target_link_libraries(store_cli_test PRIVATE pbrcheck_store)
 target_include_directories(store_cli_test PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(store_cli_test pbrcheck)
+pbrcheck_test(fleet_report_cli_test fleet_report_cli_test.cpp)
+add_dependencies(fleet_report_cli_test pbrcheck)
 # pbrcheck history through runHistory, its source compiled in (the CLI test needs main.cpp's wiring).
 pbrcheck_test(history_command_test history_command_test.cpp ${CMAKE_SOURCE_DIR}/cli/history_command.cpp)
 target_link_libraries(history_command_test PRIVATE pbrcheck_history pbrcheck_store CLI11::CLI11)
@@ -140,7 +145,7 @@ add_dependencies(driver_cli_test pbrcheck)
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test
     white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test chi2_test
     scene_test mesh_test textures_test bench_compare_test paired_ratio_test median_interval_test change_points_test
-    results_store_test history_command_test dfg_test cubemap_test irradiance_test
+    results_store_test run_select_test history_command_test dfg_test cubemap_test irradiance_test
     environment_test image_io_test image_channels_test progress_test stage_test result_json_test brdf_terms_test
     brdf_mapping_test output_set_test child_process_test macro_expansion_test option_parsing_test)
 set_tests_properties(${PBRCHECK_UNIT_TESTS} PROPERTIES LABELS unit)

@@ -26,3 +26,8 @@ target_link_libraries(pbrcheck_ab PUBLIC pbrcheck_framebench pbrcheck_check)
 add_executable(bench_ab_power bench_ab_power.cpp)
 target_compile_options(bench_ab_power PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(bench_ab_power PRIVATE pbrcheck_ab)
+
+# The results store at scale: writers at once into SQLite and a PostgreSQL server it starts.
+add_executable(bench_store bench_store.cpp ${CMAKE_SOURCE_DIR}/tests/support/postgres_server.cpp)
+target_compile_options(bench_store PRIVATE ${PBRCHECK_WARNINGS})
+target_link_libraries(bench_store PRIVATE pbrcheck_store benchmark::benchmark)

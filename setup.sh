@@ -20,6 +20,8 @@ packages=(
   # the results store (--store, docs/STORE.md): SQLite, and PostgreSQL through libpqxx; the
   # server, for the tests that start one
   libsqlite3-dev libpqxx-dev postgresql
+  # the fleet on Slurm (deploy/slurm, docs/FLEET.md): its test starts munged, slurmctld, slurmd
+  slurm-wlm munge
   # headless OpenGL: libepoxy loads GL and EGL; Mesa gives the surfaceless platform and llvmpipe,
   # and lavapipe (mesa-vulkan-drivers) the Vulkan that zink runs on (--driver zink)
   libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri mesa-vulkan-drivers
@@ -41,7 +43,17 @@ if ((${#missing[@]})); then
   sudo_cmd=()
   if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
   "${sudo_cmd[@]}" apt-get update -qq
+  # The packages' own services (PostgreSQL, munge, slurmctld, slurmd) are not started: the tests
+  # start their own, in temporary folders. A policy-rc.d that refuses (101) does that for the
+  # install, where no policy of the machine's is in place.
+  policy=/usr/sbin/policy-rc.d
+  if [ ! -e "$policy" ]; then
+    printf '#!/bin/sh\nexit 101\n' | "${sudo_cmd[@]}" tee "$policy" > /dev/null
+    "${sudo_cmd[@]}" chmod 755 "$policy"
+    trap '"${sudo_cmd[@]}" rm -f "$policy"' EXIT
+  fi
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  if [ "$(trap -p EXIT)" ]; then "${sudo_cmd[@]}" rm -f "$policy"; trap - EXIT; fi
 fi
 
 build_dir=${BUILD_DIR:-build}

@@ -88,6 +88,13 @@ target_include_directories(store_cli_test PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(store_cli_test pbrcheck)
 pbrcheck_test(fleet_report_cli_test fleet_report_cli_test.cpp)
 add_dependencies(fleet_report_cli_test pbrcheck)
+# The fleet on a real Slurm cluster and PostgreSQL server that it starts (root; skipped otherwise).
+pbrcheck_test(slurm_fleet_test slurm_fleet_test.cpp support/postgres_server.cpp
+              support/slurm_cluster.cpp)
+target_link_libraries(slurm_fleet_test PRIVATE pbrcheck_store)
+target_include_directories(slurm_fleet_test PRIVATE ${CMAKE_SOURCE_DIR})
+add_dependencies(slurm_fleet_test pbrcheck)
+set_tests_properties(slurm_fleet_test PROPERTIES TIMEOUT 1200)
 # pbrcheck history through runHistory, its source compiled in (the CLI test needs main.cpp's wiring).
 pbrcheck_test(history_command_test history_command_test.cpp ${CMAKE_SOURCE_DIR}/cli/history_command.cpp)
 target_link_libraries(history_command_test PRIVATE pbrcheck_history pbrcheck_store CLI11::CLI11)

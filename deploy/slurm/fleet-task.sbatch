@@ -1,0 +1,38 @@
+#!/bin/bash
+# One task of the fleet's job array (submit.sh): validate and bench on the task's GPU, every
+# result into the results store. Slurm gives the task one GPU through GRES (--gres=gpu:1) and
+# names it in SLURM_JOB_GPUS: the node's GPU index, in gres.conf's order. That index becomes
+# pbrcheck's `--gpu-device N` (the EGL device of `pbrcheck devices`), or, where the node's EGL
+# devices are ordered otherwise or the "GPUs" are drivers, the index-th entry of PBRCHECK_GPU_MAP
+# (entries separated by ';', e.g. "--gpu-device 1;--gpu-device 0" or
+# "--driver llvmpipe;--driver zink"). docs/FLEET.md.
+#
+# Environment: PBRCHECK_STORE (the store's URL; a PostgreSQL password belongs in PGPASSWORD or
+# ~/.pgpass), PBRCHECK_OUT (a folder on shared storage), optional PBRCHECK (the binary, default
+# pbrcheck on the PATH), PBRCHECK_GPU_MAP, PBRCHECK_VALIDATE_ARGS, PBRCHECK_BENCH_ARGS.
+#SBATCH --job-name=pbrcheck-fleet
+#SBATCH --gres=gpu:1
+set -euo pipefail
+: "${PBRCHECK_STORE:?the URL of the results store}" "${PBRCHECK_OUT:?a folder for the files of the runs}"
+pbrcheck=${PBRCHECK:-pbrcheck}
+task=${SLURM_ARRAY_TASK_ID:-0}
+run="${SLURM_ARRAY_JOB_ID:-${SLURM_JOB_ID:-local}}.${task}"
+gpu=${SLURM_JOB_GPUS:-${task}}
+gpu=${gpu%%,*}  # one GPU per task: the first where Slurm gave more
+if [[ -n "${PBRCHECK_GPU_MAP:-}" ]]; then
+  IFS=';' read -r -a map <<< "$PBRCHECK_GPU_MAP"
+  if (( gpu >= ${#map[@]} )); then
+    echo "fleet-task: GPU $gpu has no entry in PBRCHECK_GPU_MAP ($PBRCHECK_GPU_MAP)" >&2
+    exit 2
+  fi
+  read -r -a device <<< "${map[$gpu]}"
+else
+  device=(--gpu-device "$gpu")
+fi
+read -r -a validate_args <<< "${PBRCHECK_VALIDATE_ARGS:-}"
+read -r -a bench_args <<< "${PBRCHECK_BENCH_ARGS:---quick}"
+echo "fleet-task: run $run on GPU $gpu: ${device[*]}"
+"$pbrcheck" validate "${device[@]}" "${validate_args[@]}" --quiet --out "$PBRCHECK_OUT/$run" \
+  --store "$PBRCHECK_STORE" --run-id "$run.validate"
+"$pbrcheck" bench "${device[@]}" "${bench_args[@]}" --out "$PBRCHECK_OUT/$run.bench.json" \
+  --store "$PBRCHECK_STORE" --run-id "$run.bench"

@@ -1,0 +1,82 @@
+// The fleet on a real distributed engine (issue 14; docs/FLEET.md): a single-node Slurm cluster
+// (tests/support/slurm_cluster.h) whose two "GPUs" are this machine's two drivers, and a real
+// PostgreSQL server (tests/support/postgres_server.h). deploy/slurm/submit.sh submits the job
+// array (one task per GPU: validate and bench into the store) and the report after it
+// (--dependency=afterok); the store then holds each task's runs under its array id, and the
+// report shows both drivers side by side. Every daemon is stopped by pid when the test ends; where
+// one cannot start, the test says why and is skipped.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "io/child_process.h"
+#include "store/results_store.h"
+#include "support/postgres_server.h"
+#include "support/run_command.h"
+#include "support/slurm_cluster.h"
+
+namespace pbrcheck {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+TEST(SlurmFleet, AJobArrayOverTwoDriversFillsOneStoreAndItsReport) {
+  std::string why_not;
+  const auto postgres = test::PostgresServer::start(why_not);
+  if (!postgres) GTEST_SKIP() << "PostgreSQL: " << why_not;
+  ASSERT_FALSE(postgres->createDatabase("fleet", why_not).empty()) << why_not;
+  const auto slurm = test::SlurmCluster::start(2, why_not);
+  if (!slurm) GTEST_SKIP() << "Slurm: " << why_not;
+
+  const fs::path out = slurm->folder() / "fleet";  // removed with the cluster
+  const std::string url = postgres->url("fleet");
+  const std::pair<const char*, std::string> env[] = {
+      {"PBRCHECK", PBRCHECK_BINARY},
+      {"PBRCHECK_STORE", url},
+      {"PBRCHECK_OUT", out.string()},
+      {"PBRCHECK_GPU_MAP", "--driver llvmpipe;--driver zink"},
+      {"PBRCHECK_VALIDATE_ARGS", "--count 5000 --no-ibl"},
+      {"PBRCHECK_BENCH_ARGS",
+       "--filter Frame/none/r0.50/640x360 --repetitions 6 --min-time 0.01 --no-lab --bake-size "
+       "32"}};
+  for (const auto& [name, value] : env) ::setenv(name, value.c_str(), 1);  // sbatch exports them
+  const ChildOutcome submit =
+      runCapturingOutput({std::string(PBRCHECK_SOURCE_DIR) + "/deploy/slurm/submit.sh", "2"});
+  for (const auto& [name, value] : env) ::unsetenv(name);
+  ASSERT_EQ(submit.status, 0) << submit.output;
+  std::istringstream ids(submit.output);
+  std::string array, report;
+  ASSERT_TRUE(ids >> array >> report) << submit.output;
+
+  const std::string state = slurm->waitForJob(report, 900);
+  const auto log = [&](const std::string& name) { return test::slurp(out / name); };
+  ASSERT_EQ(state, "COMPLETED") << "task 0:\n"
+                                << log("task-0.log") << "\ntask 1:\n"
+                                << log("task-1.log") << "\nreport:\n"
+                                << log("report.log");
+  for (const std::string task : {"0", "1"})
+    EXPECT_EQ(slurm->waitForJob(array + "_" + task, 10), "COMPLETED") << task;
+
+  const auto store = store::ResultsStore::open(url, store::ResultsStore::Open::existing);
+  std::vector<std::string> runs, gpus;
+  for (const auto& r : store.runs()) {
+    runs.push_back(r.run_id + " " + r.tool);
+    if (r.tool == "pbrcheck validate") gpus.push_back(r.gpu);
+  }
+  EXPECT_THAT(runs, ::testing::UnorderedElementsAre(array + ".0.validate pbrcheck validate",
+                                                    array + ".1.validate pbrcheck validate",
+                                                    array + ".0.bench pbrcheck bench",
+                                                    array + ".1.bench pbrcheck bench"));
+  EXPECT_THAT(gpus, ::testing::UnorderedElementsAre(HasSubstr("llvmpipe"), HasSubstr("zink")));
+  const std::string html = test::slurp(out / "report" / "index.html");
+  EXPECT_THAT(html, HasSubstr("Fleet: 2 GPUs and drivers"));
+  EXPECT_THAT(html, HasSubstr("Frame/none/r0.50/640x360"));
+  EXPECT_THAT(log("task-1.log"), HasSubstr("on GPU 1: --driver zink"));
+}
+
+}  // namespace
+}  // namespace pbrcheck

@@ -1,7 +1,6 @@
 #include "reports/store_sets.h"
 
 #include <map>
-#include <set>
 
 #include "io/error.h"
 #include "store/results_store.h"
@@ -24,24 +23,20 @@ std::vector<ResultSet> loadStoreSets(const std::string& url, const std::string& 
   const store::RunSelect selected(select);
   const auto results = store::ResultsStore::open(url, store::ResultsStore::Open::existing);
   std::vector<store::RunSummary> runs;
-  std::set<std::string> commits;
   for (const auto& r : results.runs())
-    if (selected(r)) {
-      runs.push_back(r);
-      commits.insert(r.commit);
-    }
+    if (selected(r)) runs.push_back(r);
   if (runs.empty() && !select.empty())
     throw InputError("store " + results.shown() + ": no run matches --select " + select);
   // Runs in date order: a later run of a command replaces an earlier one in its set.
   std::map<std::string, ResultSet> sets;
   std::vector<std::string> order;
   for (const auto& r : runs) {
-    const std::string key = r.gpu + " | " + r.driver + (commits.size() > 1 ? " @ " + r.commit : "");
+    const std::string key = r.gpu + " | " + r.driver;
     auto [it, fresh] = sets.try_emplace(key);
     ResultSet& set = it->second;
     if (fresh) {
       order.push_back(key);
-      set.label = r.gpu + (commits.size() > 1 ? " @ " + r.commit.substr(0, 12) : "");
+      set.label = r.gpu;
       set.from_store = true;
     }
     if (auto* slot = slotOf(set, r.tool))

@@ -80,7 +80,8 @@ TEST_F(ReportHistory, TheStoreAloneGivesAPageOfTheHistoryWithAPlotPerSeries) {
   const fs::path out = root_ / "alone";
   const auto r = runPbrcheck("report --store " + q(url()) + " -o " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("report: 2 series of "), std::string::npos) << r.out;
+  // The store's bench runs, of one GPU and driver: one column of frame cost, then the series.
+  EXPECT_NE(r.out.find("over 1 columns; 2 series of "), std::string::npos) << r.out;
   const std::string html = slurp(out / "index.html");
   EXPECT_NE(html.find("<section id=\"history\">"), std::string::npos);
   EXPECT_EQ(html.find("<section id=\"summary\""), std::string::npos) << "no result set, no summary";

@@ -228,7 +228,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"corrupt_json", "ROOT/bad/corrupt -o ROOT/bad/out",
                  "corrupt/validate.json: not JSON"},
         BadInput{"not_a_result", "ROOT/bad/other.json -o ROOT/bad/out", "not a pbrcheck result"},
-        BadInput{"three_sets", "ROOT/A ROOT/A ROOT/A -o ROOT/bad/out", "pbrcheck:"},
+        BadInput{"select_with_sets",
+                 "ROOT/A --store sqlite:ROOT/none.db --select gpu~x -o ROOT/bad/out", "not both"},
         BadInput{"out_in_missing_folder", "ROOT/A -o ROOT/bad/nowhere/out", "does not exist"}),
     [](const auto& p) { return std::string(p.param.name); });
 

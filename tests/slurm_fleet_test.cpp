@@ -2,15 +2,18 @@
 // (tests/support/slurm_cluster.h) whose two "GPUs" are this machine's two drivers, and a real
 // PostgreSQL server (tests/support/postgres_server.h). deploy/slurm/submit.sh submits the job
 // array (one task per GPU: validate and bench into the store) and the report after it
-// (--dependency=afterok); the store then holds each task's runs under its array id, and the
-// report shows both drivers side by side. Every daemon is stopped by pid when the test ends; where
+// (--dependency=afterok). One task is stopped mid-run and run again by Slurm (scontrol requeue):
+// the store then holds each task's runs once, under the array's id, and the report shows both
+// drivers side by side. Every daemon is stopped by pid when the test ends; where
 // one cannot start, the test says why and is skipped.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "io/child_process.h"
 #include "store/results_store.h"
@@ -38,7 +41,7 @@ TEST(SlurmFleet, AJobArrayOverTwoDriversFillsOneStoreAndItsReport) {
       {"PBRCHECK", PBRCHECK_BINARY},
       {"PBRCHECK_STORE", url},
       {"PBRCHECK_OUT", out.string()},
-      {"PBRCHECK_GPU_MAP", "--driver llvmpipe;--driver zink"},
+      {"PBRCHECK_TASK_ARGS", "--driver llvmpipe;--driver zink"},
       {"PBRCHECK_VALIDATE_ARGS", "--count 5000 --no-ibl"},
       {"PBRCHECK_BENCH_ARGS",
        "--filter Frame/none/r0.50/640x360 --repetitions 6 --min-time 0.01 --no-lab --bake-size "
@@ -51,6 +54,19 @@ TEST(SlurmFleet, AJobArrayOverTwoDriversFillsOneStoreAndItsReport) {
   std::istringstream ids(submit.output);
   std::string array, report;
   ASSERT_TRUE(ids >> array >> report) << submit.output;
+
+  // Task 1 stopped mid-run (after its validate is stored, during its bench) and run again by
+  // Slurm under the same job id: its runs must be replaced, not doubled.
+  const auto stored = [&](const std::string& run_id) {
+    for (const auto& r : store::ResultsStore::open(url).runs())
+      if (r.run_id == run_id) return true;
+    return false;
+  };
+  for (int i = 0; i < 3000 && !stored(array + ".1.validate"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_TRUE(stored(array + ".1.validate")) << test::slurp(out / "task-1.log");
+  const ChildOutcome requeue = runCapturingOutput({"scontrol", "requeue", array + "_1"});
+  ASSERT_EQ(requeue.status, 0) << requeue.output;
 
   const std::string state = slurm->waitForJob(report, 900);
   const auto log = [&](const std::string& name) { return test::slurp(out / name); };
@@ -75,7 +91,14 @@ TEST(SlurmFleet, AJobArrayOverTwoDriversFillsOneStoreAndItsReport) {
   const std::string html = test::slurp(out / "report" / "index.html");
   EXPECT_THAT(html, HasSubstr("Fleet: 2 GPUs and drivers"));
   EXPECT_THAT(html, HasSubstr("Frame/none/r0.50/640x360"));
-  EXPECT_THAT(log("task-1.log"), HasSubstr("on GPU 1: --driver zink"));
+  EXPECT_THAT(log("task-1.log"), HasSubstr("task 1 on GPU 1: --driver zink"));
+  EXPECT_THAT(log("task-1.log"), HasSubstr("DUE TO JOB REQUEUE"));  // stopped mid-run
+  const std::string task1 = log("task-1.log");
+  int starts = 0;
+  for (size_t at = task1.find("fleet-task: run"); at != std::string::npos;
+       at = task1.find("fleet-task: run", at + 1))
+    ++starts;
+  EXPECT_EQ(starts, 2) << "task 1 ran twice: stopped, then again";
 }
 
 }  // namespace

@@ -3,13 +3,16 @@
 # result into the results store. Slurm gives the task one GPU through GRES (--gres=gpu:1) and
 # names it in SLURM_JOB_GPUS: the node's GPU index, in gres.conf's order. That index becomes
 # pbrcheck's `--gpu-device N` (the EGL device of `pbrcheck devices`), or, where the node's EGL
-# devices are ordered otherwise or the "GPUs" are drivers, the index-th entry of PBRCHECK_GPU_MAP
-# (entries separated by ';', e.g. "--gpu-device 1;--gpu-device 0" or
-# "--driver llvmpipe;--driver zink"). docs/FLEET.md.
+# devices are ordered otherwise, the index-th entry of PBRCHECK_GPU_MAP (entries separated by ';',
+# e.g. "--gpu-device 1;--gpu-device 0"). Where the fleet's members are configurations rather than
+# devices (the two drivers of one machine), PBRCHECK_TASK_ARGS gives task T its options, the T-th
+# entry ("--driver llvmpipe;--driver zink"): a task that runs again keeps them, whichever GPU it
+# gets. docs/FLEET.md.
 #
 # Environment: PBRCHECK_STORE (the store's URL; a PostgreSQL password belongs in PGPASSWORD or
 # ~/.pgpass), PBRCHECK_OUT (a folder on shared storage), optional PBRCHECK (the binary, default
-# pbrcheck on the PATH), PBRCHECK_GPU_MAP, PBRCHECK_VALIDATE_ARGS, PBRCHECK_BENCH_ARGS.
+# pbrcheck on the PATH), PBRCHECK_GPU_MAP or PBRCHECK_TASK_ARGS, PBRCHECK_VALIDATE_ARGS,
+# PBRCHECK_BENCH_ARGS.
 #SBATCH --job-name=pbrcheck-fleet
 #SBATCH --gres=gpu:1
 set -euo pipefail
@@ -19,19 +22,26 @@ task=${SLURM_ARRAY_TASK_ID:-0}
 run="${SLURM_ARRAY_JOB_ID:-${SLURM_JOB_ID:-local}}.${task}"
 gpu=${SLURM_JOB_GPUS:-${task}}
 gpu=${gpu%%,*}  # one GPU per task: the first where Slurm gave more
-if [[ -n "${PBRCHECK_GPU_MAP:-}" ]]; then
-  IFS=';' read -r -a map <<< "$PBRCHECK_GPU_MAP"
-  if (( gpu >= ${#map[@]} )); then
-    echo "fleet-task: GPU $gpu has no entry in PBRCHECK_GPU_MAP ($PBRCHECK_GPU_MAP)" >&2
+# The i-th of ';'-separated entries of a map, or exit 2 naming it.
+entry() {
+  local name=$1 list=$2 i=$3
+  IFS=';' read -r -a map <<< "$list"
+  if (( i >= ${#map[@]} )); then
+    echo "fleet-task: $name has no entry $i ($list)" >&2
     exit 2
   fi
-  read -r -a device <<< "${map[$gpu]}"
+  read -r -a device <<< "${map[$i]}"
+}
+if [[ -n "${PBRCHECK_TASK_ARGS:-}" ]]; then
+  entry PBRCHECK_TASK_ARGS "$PBRCHECK_TASK_ARGS" "$task"  # by task: the fleet is configurations
+elif [[ -n "${PBRCHECK_GPU_MAP:-}" ]]; then
+  entry PBRCHECK_GPU_MAP "$PBRCHECK_GPU_MAP" "$gpu"  # by the GPU Slurm gave the task
 else
   device=(--gpu-device "$gpu")
 fi
 read -r -a validate_args <<< "${PBRCHECK_VALIDATE_ARGS:-}"
 read -r -a bench_args <<< "${PBRCHECK_BENCH_ARGS:---quick}"
-echo "fleet-task: run $run on GPU $gpu: ${device[*]}"
+echo "fleet-task: run $run, task $task on GPU $gpu: ${device[*]}"
 "$pbrcheck" validate "${device[@]}" "${validate_args[@]}" --quiet --out "$PBRCHECK_OUT/$run" \
   --store "$PBRCHECK_STORE" --run-id "$run.validate"
 "$pbrcheck" bench "${device[@]}" "${bench_args[@]}" --out "$PBRCHECK_OUT/$run.bench.json" \

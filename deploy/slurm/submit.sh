@@ -10,8 +10,10 @@ tasks=${1:?the number of tasks (GPUs)}
 shift
 : "${PBRCHECK_STORE:?}" "${PBRCHECK_OUT:?}"
 mkdir -p "$PBRCHECK_OUT"
-array=$(sbatch --parsable "$@" --array="0-$((tasks - 1))" --output="$PBRCHECK_OUT/task-%a.log" \
-  "$here/fleet-task.sbatch")
+# --requeue: a task that fails with its node, or that `scontrol requeue JOB_T` stops, runs again
+# under the same job id, so its runs in the store are replaced, not doubled; its log keeps both.
+array=$(sbatch --parsable "$@" --array="0-$((tasks - 1))" --requeue --open-mode=append \
+  --output="$PBRCHECK_OUT/task-%a.log" "$here/fleet-task.sbatch")
 array=${array%%;*}  # "id;cluster" on a federation
 report=$(FLEET_JOB=$array sbatch --parsable "$@" --dependency="afterok:$array" \
   --output="$PBRCHECK_OUT/report.log" "$here/fleet-report.sbatch")

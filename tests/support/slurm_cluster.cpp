@@ -100,7 +100,7 @@ std::unique_ptr<SlurmCluster> SlurmCluster::start(int gpus, std::string& why_not
        << "SchedulerType=sched/builtin\nSelectType=select/cons_tres\n"
        << "SelectTypeParameters=CR_Core\nReturnToService=2\nMpiDefault=none\n"
        << "JobAcctGatherType=jobacct_gather/none\nAccountingStorageType=accounting_storage/none\n"
-       << "JobCompType=jobcomp/none\nGresTypes=gpu\n"
+       << "JobCompType=jobcomp/none\nJobRequeue=1\nGresTypes=gpu\n"
        << "NodeName=" << host
        << " NodeAddr=127.0.0.1 CPUs=" << std::max(1u, std::thread::hardware_concurrency())
        << " Gres=gpu:" << gpus << " State=UNKNOWN\n"

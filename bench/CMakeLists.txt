@@ -30,4 +30,4 @@ target_link_libraries(bench_ab_power PRIVATE pbrcheck_ab)
 # The results store at scale: writers at once into SQLite and a PostgreSQL server it starts.
 add_executable(bench_store bench_store.cpp ${CMAKE_SOURCE_DIR}/tests/support/postgres_server.cpp)
 target_compile_options(bench_store PRIVATE ${PBRCHECK_WARNINGS})
-target_link_libraries(bench_store PRIVATE pbrcheck_store benchmark::benchmark)
+target_link_libraries(bench_store PRIVATE pbrcheck_store pbrcheck_htmlreport benchmark::benchmark)

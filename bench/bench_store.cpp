@@ -7,11 +7,13 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
 
+#include "reports/store_sets.h"
 #include "store/results_store.h"
 #include "tests/support/postgres_server.h"
 
@@ -125,6 +127,43 @@ BENCHMARK_CAPTURE(BM_ReadRuns, postgresql, true)
     ->Arg(100)
     ->Arg(1000)
     ->Unit(benchmark::kMillisecond);
+
+// The scale of issue 14, item 6: a store of 10^4 validate runs from 50 GPUs over 200 commits,
+// written one run a transaction (the insert rate, counted over the whole fill), then the report's
+// query of it: every run's summary, and the latest document of each of the 50 columns
+// (reports/store_sets.h, what `report --store` reads before it draws).
+void BM_FleetStore(benchmark::State& state, bool postgres) {
+  const std::string url = stores().fresh(postgres);
+  if (url.empty()) {
+    state.SkipWithError(("PostgreSQL: " + stores().why_not).c_str());
+    return;
+  }
+  const int64_t runs = state.range(0);
+  {
+    auto store = store::ResultsStore::open(url);
+    check::ResultDocument doc = document();
+    const auto start = std::chrono::steady_clock::now();
+    for (int64_t i = 0; i < runs; ++i) {
+      doc.provenance.gpu.renderer = "GPU " + std::to_string(i % 50);
+      doc.provenance.build.commit = "commit" + std::to_string(i / 50);
+      doc.provenance.invocation.date = "2026-12-18T07:00:00Z" + std::to_string(i);
+      store.writeRun("run" + std::to_string(i), "", doc);
+    }
+    const std::chrono::duration<double> fill = std::chrono::steady_clock::now() - start;
+    state.counters["insert_runs_per_s"] = static_cast<double>(runs) / fill.count();
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(reports::loadStoreSets(url, ""));
+  state.counters["runs"] = static_cast<double>(runs);
+  state.counters["columns"] = 50;
+}
+BENCHMARK_CAPTURE(BM_FleetStore, sqlite, false)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(BM_FleetStore, postgresql, true)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 }  // namespace pbrcheck

@@ -27,26 +27,27 @@ std::vector<ResultSet> loadStoreSets(const std::string& url, const std::string& 
     if (selected(r)) runs.push_back(r);
   if (runs.empty() && !select.empty())
     throw InputError("store " + results.shown() + ": no run matches --select " + select);
-  // Runs in date order: a later run of a command replaces an earlier one in its set.
+  // The latest run of each command in each column (runs are in date order), found first so that
+  // only those are read whole: a store of 10^4 runs reads 50 documents for 50 columns.
   std::map<std::string, ResultSet> sets;
   std::vector<std::string> order;
+  std::map<std::pair<std::string, std::string>, const store::RunSummary*> latest;
   for (const auto& r : runs) {
     const std::string key = r.gpu + " | " + r.driver;
-    auto [it, fresh] = sets.try_emplace(key);
-    ResultSet& set = it->second;
-    if (fresh) {
+    if (sets.try_emplace(key).second) {
       order.push_back(key);
-      set.label = r.gpu;
-      set.from_store = true;
+      sets[key].label = r.gpu;
+      sets[key].from_store = true;
     }
-    if (auto* slot = slotOf(set, r.tool))
-      *slot = ResultFile{{}, results.document(r.run_id)};
-    else  // bench, bench --ab: its rows, a later run's replacing an earlier's
-      for (const auto& b : results.benchRun(r.run_id)) {
-        std::erase_if(set.stored_bench,
-                      [&](const store::BenchRecord& x) { return x.benchmark == b.benchmark; });
-        set.stored_bench.push_back(b);
-      }
+    latest[{key, r.tool}] = &r;
+  }
+  for (const auto& [key_tool, r] : latest) {
+    ResultSet& set = sets[key_tool.first];
+    if (auto* slot = slotOf(set, r->tool)) {
+      *slot = ResultFile{{}, results.document(r->run_id)};
+      continue;
+    }
+    for (const auto& b : results.benchRun(r->run_id)) set.stored_bench.push_back(b);  // bench
   }
   std::vector<ResultSet> out;
   std::map<std::string, int> labels;

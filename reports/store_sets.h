@@ -1,7 +1,7 @@
 // The result sets of a results store (store/results_store.h) that `report --store URL --select
 // EXPR` shows side by side: one set per GPU and driver, each holding the latest selected run of
-// each command: validate, render and its --check, bake, bench (--select commit=... for another
-// commit's). Read once with the report's other inputs, so that a bad store or
+// each command: validate, render and its --check, bake, bench, bench --ab (--select commit=...
+// for another commit's). Read once with the report's other inputs, so that a bad store or
 // selection is refused before anything is written.
 #pragma once
 

@@ -40,6 +40,37 @@ std::string tail(const fs::path& log) {
   return all.size() > 600 ? all.substr(all.size() - 600) : all;
 }
 
+// slurm.conf and gres.conf for one node, `gpus` GRES GPUs, on free ports, all state under `d`.
+void writeConfig(const fs::path& d, int gpus, const std::string& socket) {
+  const std::string host = hostName();
+  std::ofstream conf(d / "slurm.conf");
+  conf << "ClusterName=pbrcheck\nSlurmctldHost=" << host << "(127.0.0.1)\n"
+       << "SlurmctldPort=" << freePort() << "\nSlurmdPort=" << freePort() << "\n"
+       << "AuthType=auth/munge\nCredType=cred/munge\nAuthInfo=socket=" << socket << "\n"
+       << "SlurmUser=root\nSlurmdUser=root\nStateSaveLocation=" << (d / "state").string() << "\n"
+       << "SlurmdSpoolDir=" << (d / "spool").string() << "\n"
+       << "SlurmctldPidFile=" << (d / "slurmctld.pid").string() << "\n"
+       << "SlurmdPidFile=" << (d / "slurmd.pid").string() << "\n"
+       << "SlurmctldLogFile=" << (d / "slurmctld.log").string() << "\n"
+       << "SlurmdLogFile=" << (d / "slurmd.log").string() << "\n"
+       << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
+       << "SchedulerType=sched/builtin\nSelectType=select/cons_tres\n"
+       << "SelectTypeParameters=CR_Core\nReturnToService=2\nMpiDefault=none\n"
+       << "JobAcctGatherType=jobacct_gather/none\nAccountingStorageType=accounting_storage/none\n"
+       << "JobCompType=jobcomp/none\nJobRequeue=1\nGresTypes=gpu\n"
+       << "NodeName=" << host
+       << " NodeAddr=127.0.0.1 CPUs=" << std::max(1u, std::thread::hardware_concurrency())
+       << " Gres=gpu:" << gpus << " State=UNKNOWN\n"
+       << "PartitionName=fleet Nodes=" << host
+       << " Default=YES MaxTime=INFINITE State=UP OverSubscribe=YES\n";
+  conf.close();
+  std::ofstream gres(d / "gres.conf");
+  const char* devices[] = {"/dev/null", "/dev/zero", "/dev/full", "/dev/random", "/dev/urandom"};
+  for (int g = 0; g < gpus && g < 5; ++g)
+    gres << "NodeName=" << host << " Name=gpu File=" << devices[g] << "\n";
+  gres.close();
+}
+
 }  // namespace
 
 std::unique_ptr<SlurmCluster> SlurmCluster::start(int gpus, std::string& why_not) {
@@ -85,33 +116,7 @@ std::unique_ptr<SlurmCluster> SlurmCluster::start(int gpus, std::string& why_not
     why_not = "munged did not start: " + tail(d / "munge" / "munged.log");
     return nullptr;
   }
-  const std::string host = hostName();
-  std::ofstream conf(d / "slurm.conf");
-  conf << "ClusterName=pbrcheck\nSlurmctldHost=" << host << "(127.0.0.1)\n"
-       << "SlurmctldPort=" << freePort() << "\nSlurmdPort=" << freePort() << "\n"
-       << "AuthType=auth/munge\nCredType=cred/munge\nAuthInfo=socket=" << socket << "\n"
-       << "SlurmUser=root\nSlurmdUser=root\nStateSaveLocation=" << (d / "state").string() << "\n"
-       << "SlurmdSpoolDir=" << (d / "spool").string() << "\n"
-       << "SlurmctldPidFile=" << (d / "slurmctld.pid").string() << "\n"
-       << "SlurmdPidFile=" << (d / "slurmd.pid").string() << "\n"
-       << "SlurmctldLogFile=" << (d / "slurmctld.log").string() << "\n"
-       << "SlurmdLogFile=" << (d / "slurmd.log").string() << "\n"
-       << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
-       << "SchedulerType=sched/builtin\nSelectType=select/cons_tres\n"
-       << "SelectTypeParameters=CR_Core\nReturnToService=2\nMpiDefault=none\n"
-       << "JobAcctGatherType=jobacct_gather/none\nAccountingStorageType=accounting_storage/none\n"
-       << "JobCompType=jobcomp/none\nJobRequeue=1\nGresTypes=gpu\n"
-       << "NodeName=" << host
-       << " NodeAddr=127.0.0.1 CPUs=" << std::max(1u, std::thread::hardware_concurrency())
-       << " Gres=gpu:" << gpus << " State=UNKNOWN\n"
-       << "PartitionName=fleet Nodes=" << host
-       << " Default=YES MaxTime=INFINITE State=UP OverSubscribe=YES\n";
-  conf.close();
-  std::ofstream gres(d / "gres.conf");
-  const char* devices[] = {"/dev/null", "/dev/zero", "/dev/full", "/dev/random", "/dev/urandom"};
-  for (int g = 0; g < gpus && g < 5; ++g)
-    gres << "NodeName=" << host << " Name=gpu File=" << devices[g] << "\n";
-  gres.close();
+  writeConfig(d, gpus, socket);
   ::setenv("SLURM_CONF", (d / "slurm.conf").c_str(), 1);
   runCapturingOutput({"/usr/sbin/slurmctld", "-i"});
   c->slurmctld_ = daemonPid(d / "slurmctld.pid", 20);

@@ -99,5 +99,30 @@ TEST_F(ReportBrowser, EveryImageLoadsNothingIsLoggedAndTheScreenshotShowsThePage
   EXPECT_GT(colours.size(), 300u) << "text, tables, images and plots";
 }
 
+// The fleet page (three result sets) in the same browser: its frames, error maps and difference
+// maps all load, and nothing is logged.
+TEST_F(ReportBrowser, TheFleetPageLoadsEveryImageAndLogsNothing) {
+  ASSERT_EQ(std::system("command -v chromium > /dev/null"), 0)
+      << "chromium is not installed: ./setup.sh installs it (apt-get install chromium)";
+  ASSERT_EQ(runPbrcheck("validate --no-ibl --count 5000 --quiet --out " + path("run")).exit_code,
+            0);
+  const auto r = runPbrcheck("report " + path("run") + " " + path("run") + " " + path("run") +
+                             " -o " + path("fleet"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const Browser dom =
+      chromium(dir_, "--virtual-time-budget=10000 --dump-dom", dir_ / "fleet" / "index.html");
+  ASSERT_EQ(dom.exit_code, 0) << dom.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("data-images=\"([0-9]+)\"")));
+  EXPECT_GE(std::stoi(m[1]), 8) << "3 frames, 3 error maps, 2 difference maps";
+  ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("data-broken=\"([0-9]+)\"")));
+  EXPECT_EQ(m[1], "0") << "images that did not load";
+  const std::regex console("CONSOLE[^\\n]*");
+  for (auto it = std::sregex_iterator(dom.err.begin(), dom.err.end(), console);
+       it != std::sregex_iterator(); ++it)
+    ADD_FAILURE() << "console message: " << it->str();
+  EXPECT_NE(dom.out.find("Fleet: 3 GPUs and drivers"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pbrcheck

@@ -13,6 +13,19 @@
 
 namespace pbrcheck::cli {
 
+// `parse` run on an option's text, its InputError made CLI11's, so that the message is the one
+// CLI11 prints for any bad option (and the exit code 2).
+template <typename Parse>
+auto validated(Parse parse) {
+  return [parse](const std::string& text) {
+    try {
+      parse(text);
+    } catch (const InputError& e) {
+      throw CLI::ValidationError(e.what());
+    }
+  };
+}
+
 struct GpuOptions {
   std::optional<int> device;                   // --gpu-device N
   std::optional<double> shader_timeout;        // --shader-timeout SECONDS (gpu/watchdog.h)

@@ -8,23 +8,6 @@
 
 namespace pbrcheck::cli {
 
-namespace {
-
-// `parse` run on the option's text, its InputError made CLI11's, so that the message is the one
-// CLI11 prints for any bad option (and the exit code 2).
-template <typename Parse>
-auto validated(Parse parse) {
-  return [parse](const std::string& text) {
-    try {
-      parse(text);
-    } catch (const InputError& e) {
-      throw CLI::ValidationError(e.what());
-    }
-  };
-}
-
-}  // namespace
-
 void addGpuOptions(CLI::App& sub, GpuOptions& gpu) {
   sub.add_option("--gpu-device", gpu.device,
                  "Run on EGL device N (see `pbrcheck devices`) instead of Mesa's surfaceless "

@@ -10,27 +10,16 @@ namespace pbrcheck::cli {
 
 void addStoreOptions(CLI::App& sub, StoreOptions& store) {
   sub.add_option_function<std::string>(
-         "--store",
-         [&store](const std::string& url) {
-           try {
-             store::parseStoreUrl(url);  // the form now; the connection after the run
-           } catch (const InputError& e) {
-             throw CLI::ValidationError(e.what());
-           }
+         "--store", validated([&store](const std::string& url) {
+           store::parseStoreUrl(url);  // the form now; the connection after the run
            store.url = url;
-         },
+         }),
          "Also write the run's results into a results store: sqlite:PATH or "
          "postgresql://USER@HOST:PORT/DB (docs/STORE.md)")
       ->type_name("URL");
   sub.add_option_function<std::string>(
          "--run-id",
-         [&store](const std::string& id) {
-           try {
-             store.run_id = store::checkedRunId(id);
-           } catch (const InputError& e) {
-             throw CLI::ValidationError(e.what());
-           }
-         },
+         validated([&store](const std::string& id) { store.run_id = store::checkedRunId(id); }),
          "The run's id in the store (default: date, host, process and a random part); "
          "writing a run id again replaces that run")
       ->type_name("ID")

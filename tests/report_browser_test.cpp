@@ -40,6 +40,24 @@ Browser chromium(const fs::path& profile, const std::string& args, const fs::pat
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
+// The page's own load check read back from the DOM (the images it counted, none broken), and no
+// console message ("INFO:CONSOLE(line)] "text", source: ..." lines); returns the images counted.
+int expectImagesLoadedAndNothingLogged(const Browser& dom) {
+  std::smatch m;
+  if (!std::regex_search(dom.out, m, std::regex("data-images=\"([0-9]+)\""))) {
+    ADD_FAILURE() << "the page's load check did not run";
+    return 0;
+  }
+  const int images = std::stoi(m[1]);
+  EXPECT_TRUE(std::regex_search(dom.out, m, std::regex("data-broken=\"([0-9]+)\"")));
+  EXPECT_EQ(m[1], "0") << "images that did not load";
+  const std::regex console("CONSOLE[^\\n]*");
+  for (auto it = std::sregex_iterator(dom.err.begin(), dom.err.end(), console);
+       it != std::sregex_iterator(); ++it)
+    ADD_FAILURE() << "console message: " << it->str();
+  return images;
+}
+
 class ReportBrowser : public test::TempDirTest {};
 
 TEST_F(ReportBrowser, EveryImageLoadsNothingIsLoggedAndTheScreenshotShowsThePage) {
@@ -58,17 +76,7 @@ TEST_F(ReportBrowser, EveryImageLoadsNothingIsLoggedAndTheScreenshotShowsThePage
   // The DOM after the load event: the page counted its images and the broken ones.
   const Browser dom = chromium(dir_, "--virtual-time-budget=10000 --dump-dom", page);
   ASSERT_EQ(dom.exit_code, 0) << dom.err;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("data-images=\"([0-9]+)\"")))
-      << "the page's load check did not run";
-  EXPECT_GE(std::stoi(m[1]), 20);
-  ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("data-broken=\"([0-9]+)\"")));
-  EXPECT_EQ(m[1], "0") << "images that did not load";
-  // Console messages come as "INFO:CONSOLE(line)] "text", source: ..." lines.
-  const std::regex console("CONSOLE[^\\n]*");
-  for (auto it = std::sregex_iterator(dom.err.begin(), dom.err.end(), console);
-       it != std::sregex_iterator(); ++it)
-    ADD_FAILURE() << "console message: " << it->str();
+  EXPECT_GE(expectImagesLoadedAndNothingLogged(dom), 20);
 
   const fs::path shot = dir_ / "screenshot.png";
   const Browser s = chromium(
@@ -112,15 +120,8 @@ TEST_F(ReportBrowser, TheFleetPageLoadsEveryImageAndLogsNothing) {
   const Browser dom =
       chromium(dir_, "--virtual-time-budget=10000 --dump-dom", dir_ / "fleet" / "index.html");
   ASSERT_EQ(dom.exit_code, 0) << dom.err;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("data-images=\"([0-9]+)\"")));
-  EXPECT_GE(std::stoi(m[1]), 8) << "3 frames, 3 error maps, 2 difference maps";
-  ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("data-broken=\"([0-9]+)\"")));
-  EXPECT_EQ(m[1], "0") << "images that did not load";
-  const std::regex console("CONSOLE[^\\n]*");
-  for (auto it = std::sregex_iterator(dom.err.begin(), dom.err.end(), console);
-       it != std::sregex_iterator(); ++it)
-    ADD_FAILURE() << "console message: " << it->str();
+  EXPECT_GE(expectImagesLoadedAndNothingLogged(dom), 8)
+      << "3 frames, 3 error maps, 2 difference maps";
   EXPECT_NE(dom.out.find("Fleet: 3 GPUs and drivers"), std::string::npos);
 }
 

@@ -114,7 +114,8 @@ pbrcheck_library(pbrcheck_check check/stage.cpp check/result.cpp check/mutant.cp
                  check/brdf_stage.cpp check/ibl_check.cpp check/ibl_lookups.cpp check/ibl_accuracy.cpp
                  check/dfg_oracles.cpp check/ibl_stage.cpp check/chi2.cpp check/frame_check.cpp
                  check/frame_stage.cpp check/bake_stage.cpp check/validate.cpp
-                 check/brdf_mapping.cpp check/brdf_glue.cpp)
+                 check/brdf_mapping.cpp check/brdf_glue.cpp check/exact_sum.cpp check/shard.cpp
+                 check/merge.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
 target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_ibl
                       pbrcheck_render TBB::tbb)
@@ -157,7 +158,7 @@ target_link_libraries(pbrcheck_progress PUBLIC pbrcheck_util)
 add_executable(pbrcheck cli/main.cpp cli/gpu_options.cpp cli/validate_command.cpp
                cli/bake_command.cpp cli/devices_command.cpp cli/render_command.cpp
                cli/bench_command.cpp cli/bench_ab_command.cpp cli/bench_store.cpp cli/report_command.cpp
-               cli/store_options.cpp)
+               cli/store_options.cpp cli/merge_command.cpp)
 target_compile_options(pbrcheck PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(pbrcheck PRIVATE pbrcheck_reports pbrcheck_htmlreport pbrcheck_framebench pbrcheck_ab pbrcheck_history pbrcheck_store
                       pbrcheck_progress CLI11::CLI11)

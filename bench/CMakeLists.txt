@@ -8,7 +8,7 @@ target_compile_options(bench_ibl PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(bench_ibl PRIVATE pbrcheck_ibl benchmark::benchmark TBB::tbb)
 
 # The frame-cost matrix (bench/frame_benchmarks.cpp, shared with `pbrcheck bench`).
-add_library(pbrcheck_framebench STATIC frame_benchmarks.cpp calibration.cpp)
+add_library(pbrcheck_framebench STATIC frame_benchmarks.cpp calibration.cpp merge_runs.cpp)
 target_compile_options(pbrcheck_framebench PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(pbrcheck_framebench PUBLIC pbrcheck_render pbrcheck_benchcompare pbrcheck_util
                       benchmark::benchmark)

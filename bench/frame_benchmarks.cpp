@@ -176,6 +176,14 @@ std::string registerFrameBenchmarks(const FrameBenchOptions& o) {
   }
 }
 
+std::vector<std::string> frameBenchmarkNames(bool lab_scene) {
+  std::vector<std::string> names;
+  for (const FrameCase& c : frameCases()) names.push_back(c.name);
+  if (lab_scene)
+    for (const auto& [w, h] : kResolutions) names.push_back("Frame/lab/" + resolution(w, h));
+  return names;
+}
+
 void releaseFrameBenchmarks() { renderers().clear(); }
 
 void addFrameBenchContext(const gpu::GpuInfo& gpu, const FrameBenchOptions& o) {

@@ -53,6 +53,10 @@ render::RendererOptions frameRendererOptions(int bake_size, const gpu::IncludeOp
 // the lab's scene (registered, or why not).
 std::string registerFrameBenchmarks(const FrameBenchOptions& options);
 
+// The names registerFrameBenchmarks registers, in its order (the lab's where `lab_scene`): the
+// list bench --shard deals round the shards.
+std::vector<std::string> frameBenchmarkNames(bool lab_scene);
+
 // Frees the renderers the benchmarks made (their GL objects); call before the context goes.
 void releaseFrameBenchmarks();
 

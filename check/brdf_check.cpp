@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "check/robustness.h"
 #include "check/sweep.h"
@@ -200,7 +201,7 @@ BrdfComparer::BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& m
 void BrdfComparer::add(int64_t first, const std::vector<BrdfSample>& samples,
                        const std::vector<glm::vec4>& records) {
   const size_t stride = static_cast<size_t>(layout_.slots);
-  accumulateInOrder(total_, static_cast<int64_t>(samples.size()), 4096,
+  accumulateInOrder(total_, static_cast<int64_t>(samples.size()), kBrdfChunk,
                     [&](int64_t k, std::vector<TermAccumulator>& acc) {
                       const auto u = static_cast<size_t>(k);
                       compareSample(first + k, samples[u], &records[u * stride], layout_, model_,
@@ -214,40 +215,70 @@ std::vector<TermStats> BrdfComparer::finish() const {
   return out;
 }
 
-BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
-                    const BrdfCheckOptions& options, util::Progress& progress) {
-  BrdfComparer comparer(kernel.layout(), model, options.approximations);
-  std::vector<BrdfSample> samples;
-  for (int64_t first = 0; first < sweep.count; first += options.batch) {
-    const int64_t n = std::min(options.batch, sweep.count - first);
-    generateSamples(sweep, first, n, samples);
-    comparer.add(first, samples, kernel.run(samples));
-    progress.advance(n);
-  }
-  const ApproximatedRows approximated(kernel.layout(), options.approximations);
+std::vector<AccumulatorState> BrdfComparer::states() const {
+  std::vector<AccumulatorState> out;
+  for (const auto& t : total_) out.push_back(t.state());
+  return out;
+}
+
+BrdfCheck brdfCheckOf(std::vector<TermStats> all,
+                      const std::vector<const Approximation*>& approximation_of, bool strict,
+                      const std::function<void(Row&)>& place) {
   BrdfCheck out;
-  std::vector<TermStats> all = comparer.finish();
   for (size_t t = 0; t < all.size(); ++t) {
     TermStats& stats = all[t];
-    if (const Approximation* a = approximated.of(t)) {
+    if (const Approximation* a = t < approximation_of.size() ? approximation_of[t] : nullptr) {
       out.approximations.push_back(approximationMeasurement(*a, stats));
       continue;
     }
     Row row{"", std::move(stats), "", ""};
     row.robustness = row.name() == kRobustnessRow;
     // A robustness row is a warning unless --strict; every other row is a check.
-    row.enforced = !row.robustness || options.strict;
-    const WorstValue& w = row.stats.worst;
+    row.enforced = !row.robustness || strict;
     // A robustness row names a configuration only where a value there is not finite.
-    if (w.sample >= 0 && !(row.robustness && row.stats.failures == 0)) {
-      const BrdfSample s = generateSample(sweep, w.sample);
-      row.where = "sample " + std::to_string(w.sample) + ", " +
-                  row.stats.components.at(static_cast<size_t>(w.component));
-      row.inputs = describeSample(s);
-      if (row.robustness)
-        row.inputs += "; model undefined: " + std::string(describe(singularityOf(s, model)));
-    }
+    if (row.stats.worst.sample >= 0 && !(row.robustness && row.stats.failures == 0)) place(row);
     out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
+                    const BrdfCheckOptions& options, util::Progress& progress) {
+  BrdfComparer comparer(kernel.layout(), model, options.approximations);
+  const IndexRange range = options.configurations.value_or(IndexRange{0, sweep.count});
+  if (range.begin % kBrdfChunk != 0 || range.begin < 0 || range.end > sweep.count)
+    throw std::invalid_argument("checkBrdf: configurations not on a chunk of the sweep");
+  std::vector<BrdfSample> samples;
+  for (int64_t first = range.begin; first < range.end; first += options.batch) {
+    const int64_t n = std::min(options.batch, range.end - first);
+    generateSamples(sweep, first, n, samples);
+    comparer.add(first, samples, kernel.run(samples));
+    progress.advance(n);
+  }
+  const ApproximatedRows approximated(kernel.layout(), options.approximations);
+  std::vector<const Approximation*> approximation_of;
+  for (size_t t = 0; t < kernel.layout().terms.size(); ++t)
+    approximation_of.push_back(approximated.of(t));
+  auto place = [&](Row& row) {
+    const WorstValue& w = row.stats.worst;
+    const BrdfSample s = generateSample(sweep, w.sample);
+    row.where = "sample " + std::to_string(w.sample) + ", " +
+                row.stats.components.at(static_cast<size_t>(w.component));
+    row.inputs = describeSample(s);
+    if (row.robustness)
+      row.inputs += "; model undefined: " + std::string(describe(singularityOf(s, model)));
+  };
+  BrdfCheck out = brdfCheckOf(comparer.finish(), approximation_of, options.strict, place);
+  if (options.keep_partials) {
+    const std::vector<AccumulatorState> states = comparer.states();
+    const std::vector<TermStats> all = comparer.finish();
+    for (size_t t = 0; t < all.size(); ++t) {
+      // Every term as a row, an approximated one too, with its worst value's place.
+      PartialTerm p{Row{"", all[t], "", ""}, states[t]};
+      p.row.robustness = p.row.name() == kRobustnessRow;
+      if (p.row.stats.worst.sample >= 0) place(p.row);
+      out.partials.push_back(std::move(p));
+    }
   }
   return out;
 }

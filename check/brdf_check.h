@@ -4,11 +4,14 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "check/approximations.h"
 #include "check/brdf_terms.h"
+#include "check/shard.h"
 #include "check/stage.h"
 #include "check/sweep.h"
 #include "check/term_stats.h"
@@ -57,6 +60,7 @@ class BrdfComparer {
   void add(int64_t first_index, const std::vector<BrdfSample>& samples,
            const std::vector<glm::vec4>& records);
   std::vector<TermStats> finish() const;
+  std::vector<AccumulatorState> states() const;
 
  private:
   BrdfTermLayout layout_;
@@ -70,13 +74,29 @@ struct BrdfCheckOptions {
   int64_t batch = 1 << 18;                    // samples per dispatch
   bool strict = false;                        // robustness findings are checks, not warnings
   std::vector<Approximation> approximations;  // the mapping's (check/approximations.h)
+  // The configurations [begin, end) of the sweep to check, a shard's (check/shard.h), beginning at
+  // a multiple of the chunk the statistics merge in (kBrdfChunk); the whole sweep where absent.
+  std::optional<IndexRange> configurations;
+  bool keep_partials = false;  // BrdfCheck::partials too, for check/merge.h
 };
+
+// The configurations one thread compares before its statistics merge in order with the others'.
+inline constexpr int64_t kBrdfChunk = 4096;
 
 // The equivalence rows, and the accuracy measurements of the approximated terms.
 struct BrdfCheck {
   std::vector<Row> rows;
   std::vector<Measurement> approximations;
+  std::vector<PartialTerm> partials;  // where keep_partials: every term's, in the layout's order
 };
+
+// The rows and measurements of finished statistics, one per term in the layout's order: term t is
+// an accuracy measurement of approximation_of[t] where it is not null, otherwise a row (the
+// robustness row a check only where `strict`); place(row) gives a row its worst value's `where` and
+// `inputs`. checkBrdf's last step, and a merge's (check/merge.h).
+BrdfCheck brdfCheckOf(std::vector<TermStats> all,
+                      const std::vector<const Approximation*>& approximation_of, bool strict,
+                      const std::function<void(Row&)>& place);
 
 // The whole check with approximated terms: their rows become measurements against the exact
 // model, and every other row is evaluated around the shader's own values of them.

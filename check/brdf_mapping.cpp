@@ -183,6 +183,8 @@ void parseFunctions(const JsonReader& r, const std::set<std::string>& names, Brd
       m.functions[entry.key] = expressionAt(*e, entry.variables, names, m.shader.string());
 }
 
+}  // namespace
+
 // "approximations": {"F": {"max_error": 4e-3, "about": "..."}, ...}, each term mapped (or the
 // shipped form's), with exactly one of max_error and max_relative_error.
 std::vector<Approximation> parseApproximations(const JsonReader& r) {
@@ -205,6 +207,8 @@ std::vector<Approximation> parseApproximations(const JsonReader& r) {
   }
   return out;
 }
+
+namespace {
 
 // The shader named by "shader", relative to the mapping's folder, and the names it uses (its
 // includes resolved as the kernel resolves them).

@@ -21,6 +21,7 @@
 
 #include "check/approximations.h"
 #include "check/brdf_check.h"
+#include "io/json_reader.h"
 #include "reference/brdf_model.h"
 
 namespace pbrcheck::check {
@@ -89,5 +90,9 @@ inline constexpr const char* kRenamePrefix = "pbrcheck_user_";
 
 // The stage parameter "brdf_map": the mapping file, the shader and the entries as written.
 nlohmann::json toJson(const BrdfMapping& mapping);
+
+// A mapping's "approximations" (and a BRDF stage's parameters, which record them): strict, each
+// term with exactly one of max_error and max_relative_error, in approximableTerms() order.
+std::vector<Approximation> parseApproximations(const JsonReader& approximations);
 
 }  // namespace pbrcheck::check

@@ -58,20 +58,27 @@ StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
                   {"tolerance", toleranceJson()}};
   {
     BrdfKernel kernel(o.brdf);
-    progress.start("BRDF sweep", o.sweep.count);
     BrdfCheckOptions options;
     options.strict = o.strict;
     options.approximations = o.approximations;
+    if (!o.part.shard.whole()) {
+      options.configurations = shardRange(o.sweep.count, kBrdfChunk, o.part.shard);
+      options.keep_partials = true;
+      recordPart(r, o.part, options.configurations);
+    }
+    progress.start("BRDF sweep",
+                   options.configurations ? options.configurations->size() : o.sweep.count);
     BrdfCheck check = checkBrdf(kernel, o.sweep, o.model, options, progress);
     r.rows = std::move(check.rows);
     r.measurements = std::move(check.approximations);
+    r.partials = std::move(check.partials);
     progress.finish();
   }
   r.timing.phases.push_back({"sweep", clock.seconds()});
   if (o.mutants)
-    runMutants(r, o.mutants->mutants, "BRDF mutants", "mutants", progress, [&](const Mutant& m) {
-      return runMutant(o.brdf, m, o.sweep, o.model, o.approximations);
-    });
+    runMutants(
+        r, o.mutants->mutants, o.part, "BRDF mutants", "mutants", progress,
+        [&](const Mutant& m) { return runMutant(o.brdf, m, o.sweep, o.model, o.approximations); });
   r.timing.seconds = clock.seconds();
   return r;
 }

@@ -23,6 +23,8 @@ struct BrdfStageOptions {
   std::optional<MutantSet> mutants;
   bool strict = false;  // robustness findings fail the stage (validate --strict)
   std::vector<Approximation> approximations;  // a mapping's (check/approximations.h)
+  // A shard's part (validate --shard): its range of the sweep and its mutants.
+  StagePart part;
 };
 
 // id "brdf".

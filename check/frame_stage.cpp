@@ -92,41 +92,56 @@ StageResult renderResult(const render::Frame& f, const render::Renderer& rendere
   return r;
 }
 
-StageResult runFrameStage(const FrameStageOptions& o, util::Progress& progress) {
-  const util::Stopwatch clock;
-  const scene::Scene& s = o.scene;
-  progress.start("frame: pixel check of " + std::to_string(s.width) + " x " +
-                     std::to_string(s.height) + " pixels",
-                 1);
-  StageResult r;
-  {
-    render::Renderer renderer(s, o.renderer);
-    const render::Frame frame = renderer.renderRecorded();
-    FrameComparison c = checkFrame(frame, renderer, o.model);
-    Image reference = std::move(c.reference);
-    r = pixelCheckResult("frame", "Frame", std::move(c), s);
-    auto display = [](std::string id, std::string caption, Image pixels) {
-      StageImage im;
-      im.id = std::move(id);
-      im.caption = std::move(caption);
-      im.kind = StageImage::Kind::kDisplay;
-      im.image = std::move(pixels);
-      return im;
-    };
-    r.images.insert(r.images.begin(),
-                    {display("gpu", "GPU", frame.display),
-                     display("reference", "reference (double)", std::move(reference))});
-  }
-  r.parameters["bake"] = ibl::bakeParamsJson(o.renderer.bake);
+namespace {
+
+// The stage's own check: the frame, its reference and the pixel check.
+StageResult framePixelCheck(const FrameStageOptions& o) {
+  render::Renderer renderer(o.scene, o.renderer);
+  const render::Frame frame = renderer.renderRecorded();
+  FrameComparison c = checkFrame(frame, renderer, o.model);
+  Image reference = std::move(c.reference);
+  StageResult r = pixelCheckResult("frame", "Frame", std::move(c), o.scene);
+  auto display = [](std::string id, std::string caption, Image pixels) {
+    StageImage im;
+    im.id = std::move(id);
+    im.caption = std::move(caption);
+    im.kind = StageImage::Kind::kDisplay;
+    im.image = std::move(pixels);
+    return im;
+  };
+  r.images.insert(r.images.begin(),
+                  {display("gpu", "GPU", frame.display),
+                   display("reference", "reference (double)", std::move(reference))});
   for (auto& im : r.images) {
     im.id = "frame_" + im.id;
     im.file = "images/" + im.id + ".exr";
   }
-  progress.advance();
-  progress.finish();
+  return r;
+}
+
+}  // namespace
+
+StageResult runFrameStage(const FrameStageOptions& o, util::Progress& progress) {
+  const util::Stopwatch clock;
+  const scene::Scene& s = o.scene;
+  StageResult r;
+  if (o.part.checks()) {
+    progress.start("frame: pixel check of " + std::to_string(s.width) + " x " +
+                       std::to_string(s.height) + " pixels",
+                   1);
+    r = framePixelCheck(o);
+    progress.advance();
+    progress.finish();
+  } else {
+    r.id = "frame";
+    r.title = "Frame";
+  }
+  r.parameters["bake"] = ibl::bakeParamsJson(o.renderer.bake);
+  recordPart(r, o.part);
   r.timing.phases.push_back({"pixel check", clock.seconds()});
   if (o.mutants)
-    runMutants(r, loadMutants(frameMutantsFile()).mutants, "frame mutants", "mutants", progress,
+    runMutants(r, loadMutants(frameMutantsFile()).mutants, o.part, "frame mutants", "mutants",
+               progress,
                [&](const Mutant& m) { return runFrameMutant(m, s, o.renderer, o.model); });
   r.timing.seconds = clock.seconds();
   return r;

@@ -28,6 +28,7 @@ struct FrameStageOptions {
   render::RendererOptions renderer = frameCheckRendererOptions();
   bool mutants = false;
   ref::BrdfModel model;
+  StagePart part{.rotation = 2};  // a shard's part (validate --shard)
 };
 
 // id "frame"; images frame_gpu (the GPU's checked frame, display values, every entity opaque),

@@ -261,21 +261,13 @@ MutantOutcome runIblMutant(const Mutant& m, const Image& environment, const ibl:
   }
 }
 
-StageResult runIblStage(const IblStageOptions& o, const ref::BrdfModel& model,
-                        util::Progress& progress) {
-  const util::Stopwatch clock;
-  StageResult r;
-  r.id = "ibl";
-  r.title = "Image-based lighting";
-  r.parameters = parametersOf(o);
-  Environments images;
-  // Every input first, so that a bad file stops the run before any work.
-  for (const auto* list :
-       {&o.equivalence_environments, &o.accuracy_environments, &o.split_sum_environments})
-    for (const auto& spec : *list) images(spec);
-  const auto samples = generateSamples(defaultSweep(), 0, o.lookup_samples);
+namespace {
 
-  IblReferenceCache cache;  // the first environment's reference, reused by the mutants
+// The equivalence of the bake and the lookups on each environment (the first's reference into
+// `cache`, for the mutants), and the accuracy of the shipped bake: the stage's own checks.
+void addIblChecks(StageResult& r, const IblStageOptions& o, const ref::BrdfModel& model,
+                  Environments& images, const std::vector<BrdfSample>& samples,
+                  IblReferenceCache& cache, util::Progress& progress) {
   IblLookupKernel lookups;
   progress.start("IBL equivalence", static_cast<int64_t>(o.equivalence_environments.size()));
   for (size_t e = 0; e < o.equivalence_environments.size(); ++e) {
@@ -307,11 +299,31 @@ StageResult runIblStage(const IblStageOptions& o, const ref::BrdfModel& model,
   captionAccuracy(r);
   progress.finish();
   r.timing.phases.push_back({"accuracy", accuracy_clock.seconds()});
+}
 
+}  // namespace
+
+StageResult runIblStage(const IblStageOptions& o, const ref::BrdfModel& model,
+                        util::Progress& progress) {
+  const util::Stopwatch clock;
+  StageResult r;
+  r.id = "ibl";
+  r.title = "Image-based lighting";
+  r.parameters = parametersOf(o);
+  recordPart(r, o.part);
+  Environments images;
+  // Every input first, so that a bad file stops the run before any work.
+  for (const auto* list :
+       {&o.equivalence_environments, &o.accuracy_environments, &o.split_sum_environments})
+    for (const auto& spec : *list) images(spec);
+  const auto samples = generateSamples(defaultSweep(), 0, o.lookup_samples);
+
+  IblReferenceCache cache;  // the first environment's reference, reused by the mutants
+  if (o.part.checks()) addIblChecks(r, o, model, images, samples, cache, progress);
   if (o.mutants && !o.equivalence_environments.empty()) {
     const std::string& spec = o.equivalence_environments.front();
-    runMutants(r, loadMutants(shippedIblMutantsFile()).mutants, "IBL mutants", "mutants on " + spec,
-               progress, [&](const Mutant& m) {
+    runMutants(r, loadMutants(shippedIblMutantsFile()).mutants, o.part, "IBL mutants",
+               "mutants on " + spec, progress, [&](const Mutant& m) {
                  return runIblMutant(m, images(spec), o.equivalence_bake, samples, cache, model);
                });
   }

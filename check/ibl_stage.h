@@ -32,6 +32,7 @@ struct IblStageOptions {
                                                      "builtin:gradient"};
   AccuracyOptions accuracy;
   bool mutants = false;
+  StagePart part{.rotation = 1};  // a shard's part (validate --shard)
 
   static ibl::BakeParams smallBake();
 };

@@ -3,6 +3,7 @@
 // schema, versioned); the CLI prints it; the report shows it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,10 @@ struct ResultDocument {
   Provenance provenance;
   std::vector<StageResult> stages;
   std::vector<gpu::DebugMessage> gl_messages;  // KHR_debug messages of the run
+  // A shard's result (validate --shard K/N), or the merge of `merged_shards` of them
+  // (check/merge.h); neither for a run in one piece.
+  std::optional<Shard> shard;
+  int merged_shards = 0;
 
   bool pass() const;
   const StageResult* stage(std::string_view id) const;

@@ -160,4 +160,11 @@ MutantOutcome uncompiledMutant(const Mutant& mutant, const std::string& log) {
   return out;
 }
 
+void recordPart(StageResult& stage, const StagePart& part,
+                std::optional<IndexRange> configurations) {
+  if (part.shard.whole()) return;
+  // A split stage runs its checks on its part of the sweep in every shard.
+  stage.shard = ShardRecord{part.shard, configurations || part.checks(), {}, 0, configurations};
+}
+
 }  // namespace pbrcheck::check

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "check/mutant.h"
+#include "check/shard.h"
 #include "check/term_stats.h"
 #include "io/image_io.h"
 #include "util/progress.h"
@@ -87,6 +88,14 @@ struct Timing {
   std::vector<Phase> phases;  // where the time went
 };
 
+// A shard's part of an accumulated check (check/shard.h): one accumulator's statistics as a row
+// (its worst value's place in `where` and `inputs`) and what a merge needs besides
+// (check/merge.h).
+struct PartialTerm {
+  Row row;
+  AccumulatorState state;
+};
+
 // One check of a stage, as a summary lists it.
 struct CheckSummary {
   enum class Kind { kRow, kMeasurement, kMutants };
@@ -115,6 +124,11 @@ struct StageResult {
   std::vector<StageImage> images;
   std::vector<DataTable> tables;
   Timing timing;
+  // In a shard's result (validate --shard): what of the stage it ran, and where the stage's sweep
+  // is split between the shards, every accumulator's partial statistics in order (the rows and
+  // measurements are then this shard's alone).
+  std::optional<ShardRecord> shard;
+  std::vector<PartialTerm> partials;
 
   bool pass() const;
   // Every check: the rows, the measurements with a threshold, and the mutants as one check.
@@ -141,20 +155,32 @@ MutantOutcome mutantOutcome(const Mutant& mutant, const std::vector<Row>& rows,
 // A mutant that does not compile: the validator cannot have caught it.
 MutantOutcome uncompiledMutant(const Mutant& mutant, const std::string& log);
 
-// Each mutant through `run(mutant) -> MutantOutcome` into `stage.mutants`, as a progress phase
-// `label` and the timing phase `phase`.
+// Each mutant of `part` through `run(mutant) -> MutantOutcome` into `stage.mutants` (and their
+// indices into stage.shard, where the stage is a shard's), as a progress phase `label` and the
+// timing phase `phase`.
 template <class Run>
-void runMutants(StageResult& stage, const std::vector<Mutant>& mutants, const std::string& label,
-                const std::string& phase, util::Progress& progress, Run&& run) {
+void runMutants(StageResult& stage, const std::vector<Mutant>& mutants, const StagePart& part,
+                const std::string& label, const std::string& phase, util::Progress& progress,
+                Run&& run) {
   const util::Stopwatch clock;
-  progress.start(label, static_cast<int64_t>(mutants.size()));
-  for (const auto& m : mutants) {
-    stage.mutants.push_back(run(m));
+  std::vector<size_t> mine;
+  for (size_t i = 0; i < mutants.size(); ++i)
+    if (part.runsMutant(i)) mine.push_back(i);
+  if (stage.shard) stage.shard->mutants_total = static_cast<int64_t>(mutants.size());
+  progress.start(label, static_cast<int64_t>(mine.size()));
+  for (const size_t i : mine) {
+    stage.mutants.push_back(run(mutants[i]));
+    if (stage.shard) stage.shard->mutants.push_back(static_cast<int64_t>(i));
     progress.advance();
   }
   progress.finish();
   stage.timing.phases.push_back({phase, clock.seconds()});
 }
+
+// The record of `part` on a stage of a shard (a split one where `configurations` is its part of
+// the sweep); nothing for an unsharded run.
+void recordPart(StageResult& stage, const StagePart& part,
+                std::optional<IndexRange> configurations = std::nullopt);
 
 // A row from an accumulator; `where(sample)` names the worst value's place.
 template <class Where>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 namespace pbrcheck::check {
 
@@ -83,12 +84,12 @@ void TermAccumulator::addToBias(double gpu, ref::GlslFloat r) {
   if (!(std::abs(r.value) >= kRelativeErrorFloor && beta <= kBiasConditionLimit)) return;
   const double e = (gpu - r.value) / r.value, w = 1.0 / beta;
   ++bias_values_;
-  sum_w_ += w;
-  sum_we_ += w * e;
-  sum_w2_ += w * w;
-  sum_w2e_ += w * w * e;
-  sum_w2e2_ += w * w * e * e;
-  sum_wbeta_ += w * beta;
+  added_[kW] += w;
+  added_[kWE] += w * e;
+  added_[kW2] += w * w;
+  added_[kW2E] += w * w * e;
+  added_[kW2E2] += w * w * e * e;
+  added_[kWBeta] += w * beta;
 }
 
 double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {
@@ -162,14 +163,46 @@ void TermAccumulator::merge(const TermAccumulator& o) {
     keepWorse(s_.worst_absolute, o.s_.worst_absolute, &WorstValue::absolute);
   for (size_t b = 0; b < histogram_.size(); ++b) histogram_[b] += o.histogram_[b];
   bias_values_ += o.bias_values_;
-  sum_w_ += o.sum_w_;
-  sum_we_ += o.sum_we_;
-  sum_w2_ += o.sum_w2_;
-  sum_w2e_ += o.sum_w2e_;
-  sum_w2e2_ += o.sum_w2e2_;
-  sum_wbeta_ += o.sum_wbeta_;
+  for (int i = 0; i < kSums; ++i) {
+    merged_[i] += o.merged_[i];
+    merged_[i] += o.added_[i];
+  }
   mergeProfile(s_.by_roughness, o.s_.by_roughness);
   mergeProfile(s_.by_NoV, o.s_.by_NoV);
+}
+
+double TermAccumulator::sum(Sum s) const {
+  ExactSum total = merged_[s];
+  total += added_[s];
+  return total.value();
+}
+
+AccumulatorState TermAccumulator::state() const {
+  AccumulatorState out;
+  for (size_t b = 0; b < histogram_.size(); ++b)
+    if (histogram_[b] > 0) out.histogram.emplace_back(static_cast<int>(b), histogram_[b]);
+  out.bias_values = bias_values_;
+  for (int i = 0; i < kSums; ++i) {
+    out.bias_sums[i] = merged_[i];
+    out.bias_sums[i] += added_[i];
+  }
+  return out;
+}
+
+TermAccumulator TermAccumulator::resumed(const TermStats& stats, const AccumulatorState& state) {
+  TermAccumulator a(stats.term, stats.components, stats.bias.checked);
+  a.s_ = stats;
+  a.s_.p99_relative = 0.0;  // finish() derives these again
+  a.s_.bias = BiasStats{.checked = stats.bias.checked};
+  a.samples_ = stats.samples;
+  for (const auto& [bin, values] : state.histogram) {
+    if (bin < 0 || static_cast<size_t>(bin) >= a.histogram_.size())
+      throw std::invalid_argument("histogram bin " + std::to_string(bin) + " out of range");
+    a.histogram_[static_cast<size_t>(bin)] = values;
+  }
+  a.bias_values_ = state.bias_values;
+  a.merged_ = state.bias_sums;
+  return a;
 }
 
 TermStats TermAccumulator::finish() const {
@@ -191,13 +224,15 @@ TermStats TermAccumulator::finish() const {
   BiasStats& b = out.bias;
   b.values = bias_values_;
   if (bias_values_ > 0) {
-    b.mean = sum_we_ / sum_w_;
+    const double sum_w = sum(kW), sum_we = sum(kWE), sum_w2 = sum(kW2), sum_w2e = sum(kW2E),
+                 sum_w2e2 = sum(kW2E2), sum_wbeta = sum(kWBeta);
+    b.mean = sum_we / sum_w;
     // sum w^2 (e - mean)^2 / (sum w)^2, with n / (n - 1) for the mean estimated from the values.
     const double n = static_cast<double>(bias_values_);
     const double spread =
-        std::max(0.0, sum_w2e2_ - 2.0 * b.mean * sum_w2e_ + b.mean * b.mean * sum_w2_);
-    b.standard_error = bias_values_ > 1 ? std::sqrt(spread * n / (n - 1.0)) / sum_w_ : INFINITY;
-    b.bound = sum_wbeta_ / sum_w_;
+        std::max(0.0, sum_w2e2 - 2.0 * b.mean * sum_w2e + b.mean * b.mean * sum_w2);
+    b.standard_error = bias_values_ > 1 ? std::sqrt(spread * n / (n - 1.0)) / sum_w : INFINITY;
+    b.bound = sum_wbeta / sum_w;
     b.threshold = b.bound + kBiasStandardErrors * b.standard_error;
     b.ratio = b.threshold > 0.0 ? std::abs(b.mean) / b.threshold : (b.mean == 0.0 ? 0.0 : INFINITY);
   }

@@ -5,10 +5,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "check/exact_sum.h"
 #include "reference/glsl_float.h"
 
 namespace pbrcheck::check {
@@ -89,6 +91,16 @@ struct TermStats {
   double closeness() const;
 };
 
+// What a TermStats leaves out and a merge of accumulators needs: the histogram of relative errors
+// (its bins that hold values) and the bias statistic's sums, exact (check/exact_sum.h). A shard's
+// rows carry it (check/shard.h), so that merged shards give the statistics of the whole.
+struct AccumulatorState {
+  std::vector<std::pair<int, int64_t>> histogram;  // (bin, values), bins in order
+  int64_t bias_values = 0;
+  std::array<ExactSum, 6> bias_sums;  // of w, w e, w^2, w^2 e, w^2 e^2 and w beta
+  friend bool operator==(const AccumulatorState&, const AccumulatorState&) = default;
+};
+
 // Collects comparisons of one term; partial accumulators merge in a fixed order, so parallel
 // evaluation gives the same statistics as serial.
 class TermAccumulator {
@@ -106,6 +118,11 @@ class TermAccumulator {
   }
   TermStats finish() const;
 
+  // Everything finish() does not keep, and the accumulator rebuilt from both: resumed(x.finish(),
+  // x.state()) merges and finishes as x does.
+  AccumulatorState state() const;
+  static TermAccumulator resumed(const TermStats& stats, const AccumulatorState& state);
+
  private:
   void addToBias(double gpu, ref::GlslFloat r);
 
@@ -117,10 +134,14 @@ class TermAccumulator {
   static constexpr int kBinsPerDecade = 64;
   static constexpr int kMinExponent = -16, kMaxExponent = 4;
   std::vector<int64_t> histogram_;
-  // Sums over the bias statistic's values of w, w e, w^2, w^2 e, w^2 e^2 and w beta.
+  // Sums over the bias statistic's values of w, w e, w^2, w^2 e, w^2 e^2 and w beta: those added
+  // here in double, in order, and those merged in, exactly (so that the grouping of the merges,
+  // chunks or shards, does not change the sum).
+  enum Sum { kW, kWE, kW2, kW2E, kW2E2, kWBeta, kSums };
   int64_t bias_values_ = 0;
-  double sum_w_ = 0.0, sum_we_ = 0.0, sum_w2_ = 0.0, sum_w2e_ = 0.0, sum_w2e2_ = 0.0,
-         sum_wbeta_ = 0.0;
+  std::array<double, kSums> added_{};
+  std::array<ExactSum, kSums> merged_;
+  double sum(Sum s) const;
   int roughness_bin_ = -1, NoV_bin_ = -1;
 };
 

@@ -165,6 +165,32 @@ int compareWithBaseline(const BenchOptions& o,
   return regressions ? kExitCheckFailed : kExitPass;
 }
 
+// --shard K/N: the filter of this shard's benchmarks, every Nth of the matrix's that `filter`
+// (where given) matches, named exactly; InputError where the shard gets none.
+std::string shardFilter(const std::string& filter, const check::Shard& shard, bool lab_scene) {
+  std::optional<BenchFilter> matching;
+  if (!filter.empty()) matching.emplace(filter);
+  std::vector<std::string> names;
+  for (const auto& name : bench::frameBenchmarkNames(lab_scene))
+    if (!matching || matching->matches(name)) names.push_back(name);
+  std::string mine;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (!shard.owns(static_cast<int64_t>(i))) continue;
+    std::string escaped;
+    for (const char c : names[i]) {
+      if (c == '.') escaped += '\\';
+      escaped += c;
+    }
+    mine += (mine.empty() ? "^(" : "|") + escaped;
+  }
+  if (mine.empty())
+    throw InputError("--shard " + shard.text() + ": the " + std::to_string(names.size()) +
+                     " benchmarks" + (filter.empty() ? "" : " of --filter " + filter) +
+                     " leave this shard none (use at most " + std::to_string(names.size()) +
+                     " shards)");
+  return mine + ")$";
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app, BenchOptions& o) {
@@ -227,9 +253,16 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
                 "with the others'");
   sub->add_flag("--no-color", o.no_color, "No colours in the delta table");
   addShaderOption(*sub, o.shaders);
+  addShardOption(*sub, o.shard,
+                 "every Nth benchmark of the matrix (after --filter or --quick), the "
+                 "calibration in each");
 }
 
 int runBench(const BenchOptions& given) {
+  if (!given.ab.empty() && !given.shard.whole())
+    throw InputError(
+        "--shard splits the matrix of a bench run; --ab compares two shaders in one "
+        "process: give one of them");
   if (!given.ab.empty()) return runBenchAb(given);
   BenchOptions o = given;
   if (o.quick) {
@@ -239,6 +272,11 @@ int runBench(const BenchOptions& given) {
   }
   // Every input is checked before the GPU is touched.
   if (!o.filter.empty()) BenchFilter{o.filter};
+  checkShardStore(o.store, o.shard);
+  if (!o.shard.whole()) {
+    if (o.list) throw InputError("--shard runs a part of the matrix: --list lists all of it");
+    o.filter = shardFilter(o.filter, o.shard, !o.no_lab);
+  }
   std::map<std::string, bench::BenchmarkRuns> baseline;
   if (!o.baseline.empty()) {
     baseline = bench::readBenchmarkJson(o.baseline);
@@ -284,6 +322,7 @@ int runBench(const BenchOptions& given) {
   const std::string lab = bench::registerFrameBenchmarks(options);
   bench::registerCalibrationBenchmarks(o.bake_size);
   bench::addFrameBenchContext(ctx->info(), options);
+  if (!o.shard.whole()) benchmark::AddCustomContext("shard", o.shard.text());
   if (!o.list)
     std::cout << "GPU: " << ctx->info().renderer << " | " << ctx->info().version << " ["
               << ctx->info().platform << "]\n"
@@ -313,7 +352,7 @@ int runBench(const BenchOptions& given) {
   const int rc = o.baseline.empty() ? kExitPass : compareWithBaseline(o, baseline, runs);
   const std::string run_id = runIdOf(o.store);
   storeBench(o.store, run_id, "pbrcheck bench", rc == kExitPass,
-             matrixRecords(runs, runProvenance(run_id, o.commit, ctx->info())), std::cout);
+             matrixRecords(runs, runProvenance(run_id, o.commit, ctx->info())), std::cout, o.shard);
   return rc;
 }
 

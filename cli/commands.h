@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "check/shard.h"
 #include "gpu/driver.h"
 #include "gpu/shader_source.h"
 #include "io/error.h"
@@ -43,6 +44,9 @@ struct StoreOptions {
 };
 void addStoreOptions(CLI::App& sub, StoreOptions& store);
 
+// --shard K/N on `sub` into `shard` (check/shard.h); `what` says what the shards split.
+void addShardOption(CLI::App& sub, check::Shard& shard, const std::string& what);
+
 struct ValidateOptions {
   GpuOptions gpu;
   StoreOptions store;
@@ -64,6 +68,7 @@ struct ValidateOptions {
   std::vector<std::string> ibl_environments;
   bool long_run = false;
   bool quiet = false;
+  check::Shard shard;  // --shard K/N
 };
 void addValidateCommand(CLI::App& app, ValidateOptions& options);
 int runValidate(const ValidateOptions& options);
@@ -119,6 +124,7 @@ struct BenchOptions {
   int min_pairs = 20;
   std::string clock = "auto";
   std::string commit;  // --commit LABEL (the stored rows' commit)
+  check::Shard shard;  // --shard K/N
 };
 // `bench --ab OLD NEW` (cli/bench_ab_command.cpp).
 int runBenchAb(const BenchOptions& options);
@@ -137,6 +143,15 @@ struct ReportOptions {
   bool quiet = false;
 };
 void addReportCommand(CLI::App& app, ReportOptions& options);
+
+struct MergeOptions {
+  std::vector<std::string> results;
+  std::string out;
+  StoreOptions store;
+  bool quiet = false;
+};
+void addMergeCommand(CLI::App& app, MergeOptions& options);
+int runMerge(const MergeOptions& options);
 int runReport(const ReportOptions& options);
 
 struct ViewOptions {

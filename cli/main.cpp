@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   cli::addHistoryCommand(app, history);
   cli::ReportOptions report;
   cli::addReportCommand(app, report);
+  cli::MergeOptions merge;
+  cli::addMergeCommand(app, merge);
   cli::DevicesOptions devices;
   cli::addDevicesCommand(app, devices);
   cli::ViewOptions view;
@@ -72,6 +74,7 @@ int main(int argc, char** argv) {
       if (sub->get_name() == "history") return cli::runHistory(history);
       if (sub->get_name() == "devices") return cli::runDevices(devices);
       if (sub->get_name() == "report") return cli::runReport(report);
+      if (sub->get_name() == "merge") return cli::runMerge(merge);
       if (sub->get_name() == "view") return cli::runView(view);
     }
   } catch (const InputError& e) {

@@ -2,6 +2,7 @@
 
 #include <ostream>
 
+#include "io/error.h"
 #include "store/results_store.h"
 #include "store/run_id.h"
 #include "store/store_url.h"
@@ -26,24 +27,52 @@ void addStoreOptions(CLI::App& sub, StoreOptions& store) {
       ->needs("--store");
 }
 
+void addShardOption(CLI::App& sub, check::Shard& shard, const std::string& what) {
+  sub.add_option_function<std::string>(
+         "--shard", validated([&shard](const std::string& text) {
+           shard = check::parseShard(text, "--shard");
+         }),
+         "Run shard K of N (1 <= K <= N): " + what +
+             "; pbrcheck merge (or a report of the store) joins the N results into the "
+             "unsharded one (docs/FLEET.md, \"Shards\")")
+      ->type_name("K/N");
+}
+
 std::string runIdOf(const StoreOptions& store) {
   return store.run_id.empty() ? store::newRunId() : store.run_id;
+}
+
+std::string shardRunId(const std::string& run_id, const check::Shard& shard) {
+  if (shard.whole()) return run_id;
+  return run_id + ":" + std::to_string(shard.index + 1) + "of" + std::to_string(shard.count);
+}
+
+void checkShardStore(const StoreOptions& store, const check::Shard& shard) {
+  if (!shard.whole() && !store.url.empty() && store.run_id.empty())
+    throw InputError("--shard " + shard.text() +
+                     " with --store needs --run-id: the shards of one run share its id");
 }
 
 void storeRun(const StoreOptions& store, const std::string& run_id,
               const check::ResultDocument& document, std::ostream& out) {
   if (store.url.empty()) return;
   auto results = store::ResultsStore::open(store.url);
-  results.writeRun(run_id, "", document);
-  out << "Stored as run " << run_id << " in " << results.shown() << "\n";
+  const check::Shard shard = document.shard.value_or(check::Shard{});
+  const std::string id = shardRunId(run_id, shard);
+  results.writeRun(id, shard.whole() ? "" : shard.text(), document);
+  out << "Stored as run " << id << " in " << results.shown() << "\n";
 }
 
 void storeBench(const StoreOptions& store, const std::string& run_id, const std::string& tool,
-                bool pass, const std::vector<store::BenchRecord>& records, std::ostream& out) {
+                bool pass, const std::vector<store::BenchRecord>& records, std::ostream& out,
+                const check::Shard& shard) {
   if (store.url.empty()) return;
   auto results = store::ResultsStore::open(store.url);
-  results.writeBench(run_id, tool, "", pass, records);
-  out << "Stored as run " << run_id << " in " << results.shown() << "\n";
+  const std::string id = shardRunId(run_id, shard);
+  std::vector<store::BenchRecord> mine = records;
+  for (auto& r : mine) r.run_id = id;
+  results.writeBench(id, tool, shard.whole() ? "" : shard.text(), pass, mine);
+  out << "Stored as run " << id << " in " << results.shown() << "\n";
 }
 
 }  // namespace pbrcheck::cli

@@ -117,6 +117,9 @@ check::ValidateOptions stageOptions(const ValidateOptions& o) {
     v.frame->mutants = o.mutants;
     v.frame->model = v.brdf.model;
   }
+  v.brdf.part.shard = o.shard;
+  if (v.ibl) v.ibl->part.shard = o.shard;
+  if (v.frame) v.frame->part.shard = o.shard;
   reports::checkOutputFile(o.json_file, "--json");
   return v;
 }
@@ -210,6 +213,9 @@ void addValidateCommand(CLI::App& app, ValidateOptions& o) {
   sub->add_flag("--long", o.long_run,
                 "The long sweeps: 10^7 BRDF configurations, the IBL equivalence at 64^2 with "
                 "10^5 lookups, accuracy on every built-in environment");
+  addShardOption(*sub, o.shard,
+                 "a contiguous part of the sweep and every Nth of the other work (a stage's own "
+                 "checks, each mutant)");
   sub->add_flag("--quiet", o.quiet, "Print the verdict only");
 }
 
@@ -218,6 +224,7 @@ int runValidate(const ValidateOptions& o) {
     std::cout << check::defaultSweepJson();
     return kExitPass;
   }
+  checkShardStore(o.store, o.shard);
   const check::ValidateOptions inputs = stageOptions(o);
   std::optional<OutputSet> set;  // the --out folder, checked before any work
   if (!o.out_dir.empty()) set.emplace(o.out_dir, "--out", "pbrcheck validate");
@@ -231,8 +238,12 @@ int runValidate(const ValidateOptions& o) {
     printInputs(out, inputs);
   }
   Progress progress({.quiet = o.quiet, .log = o.quiet ? nullptr : &out});
+  if (!o.shard.whole()) doc.shard = o.shard;
   for (const auto& stage : check::validateStages(inputs)) {
-    doc.stages.push_back(stage.run(progress));
+    check::StageResult result = stage.run(progress);
+    if (result.shard && !result.shard->checks && result.mutants.empty())
+      continue;  // none of this stage's work is this shard's
+    doc.stages.push_back(std::move(result));
     if (!o.quiet) reports::printStage(out, doc.stages.back());
   }
   doc.gl_messages = ctx->takeDebugMessages();

@@ -26,6 +26,7 @@ class JsonReader {
 
   const nlohmann::json& json() const { return *value_; }
   const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
 
   // Type checks (and range checks, bounds inclusive).
   double number() const;

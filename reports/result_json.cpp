@@ -1,6 +1,7 @@
 #include "reports/result_json.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "io/error.h"
 #include "io/json_reader.h"
@@ -63,7 +64,7 @@ json toJson(const check::Row& row) {
   return j;
 }
 
-check::Row readRow(const JsonReader& r) {
+check::Row readRowFields(const JsonReader& r, bool with_pass = false) {
   r.requireObject({"group",
                    "name",
                    "components",
@@ -94,8 +95,58 @@ check::Row readRow(const JsonReader& r) {
                  r["inputs"].string()};
   if (const auto v = r.optional("robustness")) row.robustness = v->boolean();
   if (const auto v = r.optional("enforced")) row.enforced = v->boolean();
-  agree(r["pass"], row.pass());
+  if (with_pass) agree(r["pass"], row.pass());
   return row;
+}
+
+check::Row readRow(const JsonReader& r) { return readRowFields(r, true); }
+
+json toJson(const check::AccumulatorState& a) {
+  json histogram = json::array(), sums = json::array();
+  for (const auto& [bin, values] : a.histogram) histogram.push_back({bin, values});
+  for (const auto& sum : a.bias_sums) sums.push_back(sum.text());
+  return {{"histogram", histogram}, {"bias_values", a.bias_values}, {"bias_sums", sums}};
+}
+
+check::AccumulatorState readAccumulatorState(const JsonReader& r) {
+  r.requireObject({"histogram", "bias_values", "bias_sums"});
+  check::AccumulatorState a;
+  const JsonReader h = r["histogram"];
+  for (size_t i = 0; i < h.arraySize(); ++i) {
+    const JsonReader bin = h.at(i);
+    if (bin.arraySize() != 2) bin.fail("expected [bin, values]");
+    a.histogram.emplace_back(static_cast<int>(bin.at(0).integer(0, 1 << 20)),
+                             bin.at(1).integer(1, INT64_MAX));
+    if (i > 0 && a.histogram[i].first <= a.histogram[i - 1].first)
+      bin.fail("bins must be in increasing order");
+  }
+  a.bias_values = r["bias_values"].integer(0, INT64_MAX);
+  const JsonReader sums = r["bias_sums"];
+  if (sums.arraySize() != a.bias_sums.size()) sums.fail("expected 6 sums");
+  for (size_t i = 0; i < a.bias_sums.size(); ++i) {
+    try {
+      a.bias_sums[i] = check::ExactSum::fromText(sums.at(i).string());
+    } catch (const std::invalid_argument& e) {
+      sums.at(i).fail(e.what());
+    }
+  }
+  return a;
+}
+
+json toJson(const check::PartialTerm& p) {
+  json j = toJson(p.row);
+  j.erase("pass");
+  j["state"] = toJson(p.state);
+  return j;
+}
+
+check::PartialTerm readPartialTerm(const JsonReader& r) {
+  json row = r.json();
+  if (!row.is_object() || !row.contains("state")) r.fail("expected a row with its \"state\"");
+  check::PartialTerm p{{}, readAccumulatorState(r["state"])};
+  row.erase("state");
+  p.row = readRowFields(JsonReader(row, r.file(), r.path()));
+  return p;
 }
 
 json toJson(const check::Measurement& m) {
@@ -263,7 +314,7 @@ std::vector<T> readArray(const JsonReader& r, Read read) {
 
 check::StageResult readStage(const JsonReader& r) {
   r.requireObject({"id", "title", "pass", "closest", "parameters", "rows", "measurements",
-                   "mutants", "images", "tables", "timing"});
+                   "mutants", "images", "tables", "timing", "shard", "partials"});
   check::StageResult s;
   s.id = r["id"].string();
   s.title = r["title"].string();
@@ -291,6 +342,18 @@ check::StageResult readStage(const JsonReader& r) {
   });
   if (!r["closest"].json().is_null() && !r["closest"].json().is_object())
     r["closest"].fail("expected an object or null");
+  if (const auto shard = r.optional("shard")) {
+    try {
+      s.shard = check::readShardRecord(shard->json());
+    } catch (const std::invalid_argument& e) {
+      shard->fail(e.what());
+    }
+    if (static_cast<int64_t>(s.mutants.size()) != static_cast<int64_t>(s.shard->mutants.size()))
+      shard->fail("lists " + std::to_string(s.shard->mutants.size()) + " mutants, the stage has " +
+                  std::to_string(s.mutants.size()));
+  }
+  if (const auto partials = r.optional("partials"))
+    s.partials = readArray<check::PartialTerm>(*partials, readPartialTerm);
   agree(r["pass"], s.pass());
   return s;
 }
@@ -327,30 +390,40 @@ json toJson(const check::StageResult& s) {
     for (const auto& m : s.mutants) list.push_back(toJson(m));
     mutants = {{"total", s.mutants.size()}, {"caught", s.mutantsCaught()}, {"list", list}};
   }
-  return {{"id", s.id},
-          {"title", s.title},
-          {"pass", s.pass()},
-          {"closest", closestJson(s)},
-          {"parameters", s.parameters},
-          {"rows", rows},
-          {"measurements", measurements},
-          {"mutants", mutants},
-          {"images", images},
-          {"tables", tables},
-          {"timing", {{"seconds", s.timing.seconds}, {"phases", phases}}}};
+  json j{{"id", s.id},
+         {"title", s.title},
+         {"pass", s.pass()},
+         {"closest", closestJson(s)},
+         {"parameters", s.parameters},
+         {"rows", rows},
+         {"measurements", measurements},
+         {"mutants", mutants},
+         {"images", images},
+         {"tables", tables},
+         {"timing", {{"seconds", s.timing.seconds}, {"phases", phases}}}};
+  if (s.shard) j["shard"] = check::toJson(*s.shard);
+  if (!s.partials.empty()) {
+    json partials = json::array();
+    for (const auto& p : s.partials) partials.push_back(toJson(p));
+    j["partials"] = partials;
+  }
+  return j;
 }
 
 json toJson(const check::ResultDocument& d) {
   json stages = json::array(), messages = json::array();
   for (const auto& s : d.stages) stages.push_back(toJson(s));
   for (const auto& m : d.gl_messages) messages.push_back(toJson(m));
-  return {{"schema", kResultSchema},
-          {"schema_version", kResultSchemaVersion},
-          {"tool", d.tool},
-          {"pass", d.pass()},
-          {"provenance", toJson(d.provenance)},
-          {"stages", stages},
-          {"gl_debug_messages", messages}};
+  json j{{"schema", kResultSchema},
+         {"schema_version", kResultSchemaVersion},
+         {"tool", d.tool},
+         {"pass", d.pass()},
+         {"provenance", toJson(d.provenance)},
+         {"stages", stages},
+         {"gl_debug_messages", messages}};
+  if (d.shard) j["shard"] = d.shard->text();
+  if (d.merged_shards > 0) j["merged_shards"] = d.merged_shards;
+  return j;
 }
 
 bool isResultDocument(const json& j) {
@@ -368,16 +441,18 @@ check::ResultDocument readResultDocument(const json& j, const std::string& file)
                                ? " (written by pbrcheck " + j["pbrcheck"].get<std::string>() + ")"
                                : "";
     throw InputError(file + ": a result of the previous schema, version 1" + by +
-                     ", before results had one; this pbrcheck reads version " +
+                     ", before results had one; this pbrcheck reads versions " +
+                     std::to_string(kOldestReadableSchemaVersion) + " to " +
                      std::to_string(kResultSchemaVersion) +
                      ": run the command again with this version to compare");
   }
   const int64_t version = r["schema_version"].integer(1, INT32_MAX);
-  if (version != kResultSchemaVersion)
+  if (version < kOldestReadableSchemaVersion || version > kResultSchemaVersion)
     r["schema_version"].fail("version " + std::to_string(version) + " is not one this pbrcheck " +
-                             "reads (it reads " + std::to_string(kResultSchemaVersion) + ")");
-  r.requireObject(
-      {"schema", "schema_version", "tool", "pass", "provenance", "stages", "gl_debug_messages"});
+                             "reads (it reads " + std::to_string(kOldestReadableSchemaVersion) +
+                             " to " + std::to_string(kResultSchemaVersion) + ")");
+  r.requireObject({"schema", "schema_version", "tool", "pass", "provenance", "stages",
+                   "gl_debug_messages", "shard", "merged_shards"});
   if (r["schema"].string() != kResultSchema)
     r["schema"].fail("expected \"" + std::string(kResultSchema) + "\"");
   check::ResultDocument d;
@@ -385,6 +460,15 @@ check::ResultDocument readResultDocument(const json& j, const std::string& file)
   d.provenance = readProvenance(r["provenance"]);
   d.stages = readArray<check::StageResult>(r["stages"], readStage);
   d.gl_messages = readArray<gpu::DebugMessage>(r["gl_debug_messages"], readDebugMessage);
+  if (const auto shard = r.optional("shard")) {
+    try {
+      d.shard = check::parseShard(shard->string(), "shard");
+    } catch (const InputError& e) {
+      shard->fail(e.what());
+    }
+  }
+  if (const auto merged = r.optional("merged_shards"))
+    d.merged_shards = static_cast<int>(merged->integer(1, check::kMaxShards));
   agree(r["pass"], d.pass());
   return d;
 }

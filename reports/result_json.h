@@ -1,6 +1,6 @@
 // The result schema: a check::ResultDocument as JSON, written and read here and nowhere else.
 //
-//   {"schema": "pbrcheck-result", "schema_version": 2, "tool": "pbrcheck validate", "pass": true,
+//   {"schema": "pbrcheck-result", "schema_version": 3, "tool": "pbrcheck validate", "pass": true,
 //    "provenance": {"pbrcheck": {"version", "commit"}, "command", "date", "machine",
 //                   "gpu": {"platform", "renderer", "vendor", "version", "glsl_version",
 //                           "driver"}},
@@ -8,6 +8,8 @@
 //                "measurements": [...], "mutants": {"total", "caught", "list": [...]},
 //                "images": [...], "tables": [...], "timing": {"seconds", "phases"}}],
 //    "gl_debug_messages": [...]}
+// and in a shard's result "shard": "K/N" with each stage's "shard" record and, for the split BRDF
+// sweep, its "partials" (check/merge.h), or in a merge's "merged_shards": N.
 //
 // Numbers that JSON cannot hold are the strings "inf", "-inf" and "nan". The reader is strict
 // (io/json_reader.h: every error names the file and the JSON path) and takes what the writer
@@ -25,7 +27,10 @@
 namespace pbrcheck::reports {
 
 inline constexpr const char* kResultSchema = "pbrcheck-result";
-inline constexpr int kResultSchemaVersion = 2;
+inline constexpr int kResultSchemaVersion = 3;
+// Version 3 added a shard's parts ("shard", a stage's "shard" and "partials") and a merge's
+// "merged_shards"; a version 2 document reads as it did.
+inline constexpr int kOldestReadableSchemaVersion = 2;
 
 nlohmann::json toJson(const check::ResultDocument& document);
 nlohmann::json toJson(const check::StageResult& stage);

@@ -68,7 +68,7 @@ check::ResultDocument document() {
 TEST(ResultJson, ADocumentReadBackIsTheDocumentWritten) {
   const json written = toJson(document());
   EXPECT_EQ(written["schema"], "pbrcheck-result");
-  EXPECT_EQ(written["schema_version"], 2);
+  EXPECT_EQ(written["schema_version"], 3);
   const check::ResultDocument read = readResultDocument(json::parse(written.dump()), "r.json");
   EXPECT_EQ(toJson(read).dump(), written.dump());
   const auto& row = read.stages[0].rows[0];
@@ -116,8 +116,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Broken{"previous_schema", [](json& j) { j.erase("schema_version"); },
                "the previous schema, version 1"},
-        Broken{"future_schema", [](json& j) { j["schema_version"] = 3; },
-               "/schema_version: version 3 is not one this pbrcheck reads"},
+        Broken{"future_schema", [](json& j) { j["schema_version"] = 4; },
+               "/schema_version: version 4 is not one this pbrcheck reads"},
         Broken{"unknown_key", [](json& j) { j["stages"][0]["extra"] = 1; },
                "/stages/0/extra: unknown key"},
         Broken{"a_pass_that_fails", [](json& j) { j["stages"][0]["rows"][0]["pass"] = true; },

@@ -188,7 +188,7 @@ std::string shardFilter(const std::string& filter, const check::Shard& shard, bo
                      " benchmarks" + (filter.empty() ? "" : " of --filter " + filter) +
                      " leave this shard none (use at most " + std::to_string(names.size()) +
                      " shards)");
-  return mine + ")$";
+  return mine + ")(/|$)";  // Google Benchmark names a manual-time benchmark NAME/manual_time
 }
 
 }  // namespace

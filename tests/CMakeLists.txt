@@ -96,7 +96,7 @@ add_dependencies(fleet_report_cli_test pbrcheck)
 # The fleet on a real Slurm cluster and PostgreSQL server that it starts (root; skipped otherwise).
 pbrcheck_test(slurm_fleet_test slurm_fleet_test.cpp support/postgres_server.cpp
               support/slurm_cluster.cpp)
-target_link_libraries(slurm_fleet_test PRIVATE pbrcheck_store)
+target_link_libraries(slurm_fleet_test PRIVATE pbrcheck_store pbrcheck_htmlreport)
 target_include_directories(slurm_fleet_test PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(slurm_fleet_test pbrcheck)
 set_tests_properties(slurm_fleet_test PROPERTIES TIMEOUT 1200)

@@ -1,13 +1,15 @@
 #!/bin/bash
-# Submits the fleet: a job array of N tasks, one GPU each (fleet-task.sbatch), and the report once
-# they have all succeeded (fleet-report.sbatch, --dependency=afterok). Prints the two job ids.
+# Submits the fleet: a job array of N members (GPUs or configurations) times PBRCHECK_SHARDS shards
+# (default 1), one task and one GPU each (fleet-task.sbatch), and the report once they have all
+# succeeded (fleet-report.sbatch, --dependency=afterok). Prints the two job ids.
 #   PBRCHECK_STORE=postgresql://pbrcheck@db:5432/results PBRCHECK_OUT=/shared/fleet \
 #     deploy/slurm/submit.sh N [sbatch options for both jobs, e.g. --partition=gpu]
 # The environment (PBRCHECK_*, PGPASSWORD) travels with the jobs (sbatch's default --export=ALL).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-tasks=${1:?the number of tasks (GPUs)}
+members=${1:?the number of members (GPUs or configurations)}
 shift
+tasks=$((members * ${PBRCHECK_SHARDS:-1}))
 : "${PBRCHECK_STORE:?}" "${PBRCHECK_OUT:?}"
 mkdir -p "$PBRCHECK_OUT"
 # --requeue: a task that fails with its node, or that `scontrol requeue JOB_T` stops, runs again

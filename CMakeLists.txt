@@ -131,7 +131,7 @@ target_link_libraries(pbrcheck_history PUBLIC pbrcheck_io Boost::headers)
 
 # reports/: the result schema (JSON written and read in one place), results on disk and on the
 # terminal.
-pbrcheck_library(pbrcheck_reports reports/term_stats_json.cpp reports/result_json.cpp
+pbrcheck_library(pbrcheck_reports reports/term_stats_json.cpp reports/row_json.cpp reports/result_json.cpp
                  reports/result_files.cpp reports/terminal.cpp reports/pixel_probe.cpp)
 target_link_libraries(pbrcheck_reports PUBLIC pbrcheck_check)
 # store/: the results store, SQLite (libsqlite3-dev) or PostgreSQL through libpqxx (libpqxx-dev).

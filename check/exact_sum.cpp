@@ -68,7 +68,7 @@ std::string ExactSum::text() const {
   const bool negative = units_.sign() < 0;
   const cpp_int magnitude = negative ? cpp_int(-units_) : units_;
   // Hexadecimal digits from 32-bit words, most significant first (cpp_int's own str() trips
-  // GCC 12's -Wrestrict).
+  // GCC 12's -Wrestrict), without the zero digits at either end: 0xDIGITSpE is DIGITS x 2^E.
   std::vector<uint32_t> words;
   boost::multiprecision::export_bits(magnitude, std::back_inserter(words), 32);
   std::string digits;
@@ -77,10 +77,12 @@ std::string ExactSum::text() const {
     std::snprintf(buffer, sizeof buffer, "%08x", w);
     digits.append(buffer);
   }
+  digits.erase(0, digits.find_first_not_of('0'));
+  const size_t last = digits.find_last_not_of('0');
+  const int exponent = kUnitExponent + 4 * static_cast<int>(digits.size() - 1 - last);
+  digits.erase(last + 1);
   std::string out(negative ? "-0x" : "0x");
-  out.append(digits.substr(digits.find_first_not_of('0')))
-      .append("p")
-      .append(std::to_string(kUnitExponent));
+  out.append(digits).append("p").append(std::to_string(exponent));
   return out;
 }
 
@@ -92,15 +94,21 @@ ExactSum ExactSum::fromText(const std::string& text) {
     s.special_ = text == "nan" ? NAN : (text == "inf" ? INFINITY : -INFINITY);
     return s;
   }
-  const std::string suffix = std::string("p").append(std::to_string(kUnitExponent));
-  const bool negative = text.rfind('-', 0) == 0;
-  const size_t start = negative ? 3 : 2;
-  const bool shaped = text.size() > start + suffix.size() &&
-                      text.compare(negative ? 1 : 0, 2, "0x") == 0 &&
-                      text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-  const std::string digits = shaped ? text.substr(start, text.size() - start - suffix.size()) : "";
-  if (digits.empty() || digits.find_first_not_of("0123456789abcdef") != std::string::npos)
+  auto refuse = [&]() -> ExactSum {
     throw std::invalid_argument(std::string("not an exact sum: \"").append(text).append("\""));
+  };
+  const bool negative = text.rfind('-', 0) == 0;
+  const size_t start = negative ? 3 : 2, p = text.find('p');
+  if (text.compare(negative ? 1 : 0, 2, "0x") != 0 || p == std::string::npos || p <= start)
+    return refuse();
+  const std::string digits = text.substr(start, p - start), power = text.substr(p + 1);
+  const std::string number = power.substr(!power.empty() && power[0] == '-' ? 1 : 0);
+  if (digits.empty() || digits.find_first_not_of("0123456789abcdef") != std::string::npos ||
+      number.empty() || number.size() > 5 ||
+      number.find_first_not_of("0123456789") != std::string::npos)
+    return refuse();
+  const int exponent = std::stoi(power);
+  if (exponent < kUnitExponent || exponent > 1024) return refuse();
   std::vector<uint32_t> words;
   for (size_t end = digits.size(); end > 0; end -= std::min<size_t>(end, 8)) {
     const size_t begin = end - std::min<size_t>(end, 8);
@@ -108,6 +116,7 @@ ExactSum ExactSum::fromText(const std::string& text) {
                  static_cast<uint32_t>(std::stoul(digits.substr(begin, end - begin), nullptr, 16)));
   }
   boost::multiprecision::import_bits(s.units_, words.begin(), words.end(), 32);
+  s.units_ <<= (exponent - kUnitExponent);
   if (negative) s.units_ = -s.units_;
   return s;
 }

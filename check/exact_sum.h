@@ -19,9 +19,11 @@ class ExactSum {
   double value() const;
   bool zero() const { return units_.is_zero() && special_ == 0.0; }
 
-  // A text that reads back to the same sum: "0", "-0x1f...p-1074", or a non-finite sum ("inf").
+  // A text that reads back to the same sum: "0", "-0x1f3ap-1062" (-0x1f3a x 2^-1062: the hex
+  // digits counted from the unit 2^-1074, without zeros at either end), or a non-finite sum
+  // ("inf", "-inf", "nan").
   std::string text() const;
-  // nullopt-free: std::invalid_argument for a text that text() does not write.
+  // std::invalid_argument for a text that is none of those, or has bits below 2^-1074.
   static ExactSum fromText(const std::string& text);
 
   friend bool operator==(const ExactSum&, const ExactSum&) = default;

@@ -117,6 +117,24 @@ Timing mergedTiming(const std::vector<StagePiece>& pieces) {
   return t;
 }
 
+// The approximations a BRDF stage's parameters record (a mapping's), as the mapping gave them.
+std::vector<Approximation> approximationsOf(const StageResult& stage, const std::string& name) {
+  const nlohmann::json& recorded = stage.parameters.at("approximations");
+  return parseApproximations(JsonReader(recorded, name, "/approximations"));
+}
+
+// Per term, the approximation that makes it a measurement (as check/approximations.h's
+// ApproximatedRows assigns them: the first that claims the row), or null for a row.
+std::vector<const Approximation*> approximationOf(const std::vector<Approximation>& approximations,
+                                                  const std::vector<TermStats>& terms) {
+  std::vector<const Approximation*> out(terms.size(), nullptr);
+  for (size_t t = 0; t < terms.size(); ++t)
+    for (const auto& a : approximations)
+      for (const auto& row : rowsOf(a))
+        if (row == terms[t].term && !out[t]) out[t] = &a;
+  return out;
+}
+
 // The split sweep: the shards' ranges tile it in order, and each accumulator is the merge of the
 // shards' in that order; the rows and measurements are made from the merged statistics as the
 // unsharded check makes them (check/brdf_check.h brdfCheckOf).
@@ -155,14 +173,8 @@ void mergeSplitSweep(StageResult& out, const std::vector<StagePiece>& pieces) {
     }
     all.push_back(acc->finish());
   }
-  const nlohmann::json approximations_json = out.parameters.at("approximations");
-  const std::vector<Approximation> approximations =
-      parseApproximations(JsonReader(approximations_json, first.from->name, "/approximations"));
-  std::vector<const Approximation*> approximation_of(all.size(), nullptr);
-  for (size_t t = 0; t < all.size(); ++t)
-    for (const auto& a : approximations)
-      for (const auto& row : rowsOf(a))
-        if (row == all[t].term && !approximation_of[t]) approximation_of[t] = &a;
+  const std::vector<Approximation> approximations = approximationsOf(out, first.from->name);
+  const std::vector<const Approximation*> approximation_of = approximationOf(approximations, all);
   // A row's worst value is one shard's: its place and inputs come from that shard's partial.
   auto place = [&](Row& row) {
     for (const auto& p : pieces)

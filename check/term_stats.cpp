@@ -163,7 +163,7 @@ void TermAccumulator::merge(const TermAccumulator& o) {
     keepWorse(s_.worst_absolute, o.s_.worst_absolute, &WorstValue::absolute);
   for (size_t b = 0; b < histogram_.size(); ++b) histogram_[b] += o.histogram_[b];
   bias_values_ += o.bias_values_;
-  for (int i = 0; i < kSums; ++i) {
+  for (int i = 0; i < kSums && o.bias_values_ > 0; ++i) {
     merged_[i] += o.merged_[i];
     merged_[i] += o.added_[i];
   }

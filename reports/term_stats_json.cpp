@@ -7,40 +7,6 @@ namespace {
 
 using nlohmann::json;
 
-json toJson(const check::WorstValue& w, const std::vector<std::string>& components) {
-  return {{"sample", w.sample},
-          {"component", w.component >= 0 && w.component < static_cast<int>(components.size())
-                            ? components[static_cast<size_t>(w.component)]
-                            : std::to_string(w.component)},
-          {"gpu", number(w.gpu)},
-          {"reference", number(w.ref)},
-          {"bound", number(w.bound)},
-          {"error_over_tolerance", number(w.ratio)},
-          {"relative_error", number(w.relative)}};
-}
-
-check::WorstValue readWorst(const JsonReader& r, const std::vector<std::string>& components) {
-  r.requireObject({"sample", "component", "gpu", "reference", "bound", "error_over_tolerance",
-                   "relative_error"});
-  check::WorstValue w;
-  w.sample = r["sample"].integer(-1, INT64_MAX);
-  const std::string component = r["component"].string();
-  w.component = -1;
-  for (size_t c = 0; c < components.size(); ++c)
-    if (components[c] == component) w.component = static_cast<int>(c);
-  if (w.component < 0 && w.sample >= 0) {
-    if (component != "0") r["component"].fail("not one of the row's components: " + component);
-    w.component = 0;
-  }
-  if (w.sample < 0) w.component = 0;
-  w.gpu = readNumber(r["gpu"]);
-  w.ref = readNumber(r["reference"]);
-  w.bound = readNumber(r["bound"]);
-  w.ratio = readNumber(r["error_over_tolerance"]);
-  w.relative = readNumber(r["relative_error"]);
-  return w;
-}
-
 // Bins of equal width over [0, 1]: bin k holds [k / n, (k + 1) / n); null where the check gives
 // no parameter values.
 json toJson(const check::ErrorProfile& p) {
@@ -75,6 +41,40 @@ check::ErrorProfile readProfile(const JsonReader& r) {
 }
 
 }  // namespace
+
+json toJson(const check::WorstValue& w, const std::vector<std::string>& components) {
+  return {{"sample", w.sample},
+          {"component", w.component >= 0 && w.component < static_cast<int>(components.size())
+                            ? components[static_cast<size_t>(w.component)]
+                            : std::to_string(w.component)},
+          {"gpu", number(w.gpu)},
+          {"reference", number(w.ref)},
+          {"bound", number(w.bound)},
+          {"error_over_tolerance", number(w.ratio)},
+          {"relative_error", number(w.relative)}};
+}
+
+check::WorstValue readWorst(const JsonReader& r, const std::vector<std::string>& components) {
+  r.requireObject({"sample", "component", "gpu", "reference", "bound", "error_over_tolerance",
+                   "relative_error"});
+  check::WorstValue w;
+  w.sample = r["sample"].integer(-1, INT64_MAX);
+  const std::string component = r["component"].string();
+  w.component = -1;
+  for (size_t c = 0; c < components.size(); ++c)
+    if (components[c] == component) w.component = static_cast<int>(c);
+  if (w.component < 0 && w.sample >= 0) {
+    if (component != "0") r["component"].fail("not one of the row's components: " + component);
+    w.component = 0;
+  }
+  if (w.sample < 0) w.component = 0;
+  w.gpu = readNumber(r["gpu"]);
+  w.ref = readNumber(r["reference"]);
+  w.bound = readNumber(r["bound"]);
+  w.ratio = readNumber(r["error_over_tolerance"]);
+  w.relative = readNumber(r["relative_error"]);
+  return w;
+}
 
 json number(double x) {
   if (std::isfinite(x)) return x;

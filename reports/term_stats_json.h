@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 #include "check/term_stats.h"
 #include "io/json_reader.h"
@@ -15,6 +16,10 @@ namespace pbrcheck::reports {
 nlohmann::json number(double x);
 // A number, or one of those strings.
 double readNumber(const JsonReader& r);
+
+// A worst value, its component by name.
+nlohmann::json toJson(const check::WorstValue& worst, const std::vector<std::string>& components);
+check::WorstValue readWorst(const JsonReader& worst, const std::vector<std::string>& components);
 
 // The statistics' fields, added to a row's object.
 void addTermStats(nlohmann::json& row, const check::TermStats& stats);

@@ -91,6 +91,9 @@ add_dependencies(store_cli_test pbrcheck)
 pbrcheck_test(shard_cli_test shard_cli_test.cpp)
 target_link_libraries(shard_cli_test PRIVATE pbrcheck_htmlreport)
 add_dependencies(shard_cli_test pbrcheck)
+# The same over every stage (IBL included) and the default sweep: minutes.
+add_test(NAME shard_cli_full COMMAND shard_cli_test --gtest_filter=*EightShards*:*EachShard*)
+set_tests_properties(shard_cli_full PROPERTIES LABELS long ENVIRONMENT PBRCHECK_SHARD_TEST_FULL=1)
 pbrcheck_test(fleet_report_cli_test fleet_report_cli_test.cpp)
 add_dependencies(fleet_report_cli_test pbrcheck)
 # The fleet on a real Slurm cluster and PostgreSQL server that it starts (root; skipped otherwise).

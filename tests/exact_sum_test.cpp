@@ -84,7 +84,14 @@ TEST(ExactSum, ItsTextReadsBackToTheSameSum) {
     EXPECT_EQ(back.value(), s.value());
   }
   EXPECT_EQ(ExactSum().text(), "0");
-  for (const char* bad : {"", "0x", "12", "0x1p-1073", "0xgp-1074", "-0xp-1074", "infinity"})
+  ExactSum three;
+  three += 3.0;
+  EXPECT_EQ(three.text(),
+            "0xcp-2");  // whole hex digits from the unit 2^-1074, no zeros at the ends
+  EXPECT_EQ(ExactSum::fromText("0x1p-1073").value(), 0x1p-1073);
+  EXPECT_EQ(ExactSum::fromText("-0x18p-4").value(), -1.5);
+  for (const char* bad : {"", "0x", "12", "0x1p-1075", "0xgp-1074", "-0xp-1074", "infinity", "0x1p",
+                          "0x1p-", "0x1p1x", "0x1p123456"})
     EXPECT_THROW(ExactSum::fromText(bad), std::invalid_argument) << bad;
 }
 

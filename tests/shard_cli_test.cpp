@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 
@@ -27,8 +28,12 @@ using ::testing::HasSubstr;
 
 // The BRDF sweep cut in 8 (10 chunks of 4096: the shards get 1 or 2), the BRDF and frame mutants
 // dealt round them, the frame's own check in one.
-const std::string kOptions = " --no-ibl --mutants --quiet";
-const std::string kValidate = std::string("validate --count 40000") + kOptions;
+// With PBRCHECK_SHARD_TEST_FULL=1 (the long-labelled shard_cli_full), every stage: the IBL
+// stage's checks and mutants too, over the default sweep.
+const bool kFull = std::getenv("PBRCHECK_SHARD_TEST_FULL") != nullptr;
+const std::string kOptions = kFull ? " --mutants --quiet" : " --no-ibl --mutants --quiet";
+const std::string kValidate =
+    std::string("validate --count ") + (kFull ? "100000" : "40000") + kOptions;
 constexpr int kShards = 8;
 
 fs::path dir() {
@@ -122,7 +127,7 @@ TEST_F(ShardCli, EachShardRanAPartAndSaysWhich) {
     samples += brdf->rows.front().stats.samples;
     for (int64_t m : brdf->shard->mutants) EXPECT_TRUE(brdf_mutants.insert(m).second) << m;
   }
-  EXPECT_EQ(configurations, 40000);
+  EXPECT_EQ(configurations, kFull ? 100000 : 40000);
   const auto whole = test::readResult(path("whole") + "/validate.json");
   EXPECT_EQ(samples, whole.stage("brdf")->rows.front().stats.samples);
   EXPECT_EQ(brdf_mutants.size(), whole.stage("brdf")->mutants.size());
@@ -147,6 +152,27 @@ TEST_F(ShardCli, TheStoreHoldsOneRunPerShardAndItsReportMergesThem) {
       runPbrcheck(std::string("report --store ") + storeUrl() + " -o " + path("report"));
   EXPECT_EQ(report.exit_code, whole_.exit_code) << report.err;
   EXPECT_THAT(report.err, HasSubstr("run partial has 1 of its 2 shards; the report leaves it out"));
+}
+
+TEST_F(ShardCli, AMappingsApproximationsMergeAsMeasurementsOfTheWholeSweep) {
+  const std::string mapped = std::string("validate --count 20000 --no-ibl --quiet --brdf-map ") +
+                             PBRCHECK_SOURCE_DIR +
+                             "/tests/data/brdf/gallery/threejs_physical_approx.json";
+  const auto whole = runPbrcheck(mapped + " --json " + path("mapped.json"));
+  ASSERT_NE(whole.exit_code, 2) << whole.err;
+  std::string shards;
+  for (int k = 1; k <= 3; ++k) {
+    const std::string out = path(std::string("mapped") + std::to_string(k) + ".json");
+    const auto r = runPbrcheck(mapped + " --shard " + std::to_string(k) + "/3 --json " + out);
+    ASSERT_NE(r.exit_code, 2) << r.err;
+    shards += " " + out;
+  }
+  const auto merge = runPbrcheck(std::string("merge") + shards + " -o " + path("mapped_merged"));
+  EXPECT_EQ(merge.exit_code, whole.exit_code) << merge.err;
+  const auto a = test::readResult(path("mapped.json"));
+  const auto b = test::readResult(path("mapped_merged/validate.json"));
+  ASSERT_FALSE(a.stage("brdf")->measurements.empty());
+  EXPECT_EQ(comparable(b), comparable(a));
 }
 
 TEST_F(ShardCli, ShardsThatAreNotOneRunsAreRefusedNamingTheInput) {

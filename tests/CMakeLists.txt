@@ -158,7 +158,8 @@ add_dependencies(driver_cli_test pbrcheck)
 # The unit tests: no GPU, no EGL context, no pbrcheck binary (ctest -L unit; what CI runs under
 # AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test
-    white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test chi2_test
+    white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test exact_sum_test
+    shard_test chi2_test
     scene_test mesh_test textures_test bench_compare_test paired_ratio_test median_interval_test change_points_test
     results_store_test run_select_test history_command_test dfg_test cubemap_test irradiance_test
     environment_test image_io_test image_channels_test progress_test stage_test result_json_test brdf_terms_test

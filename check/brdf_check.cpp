@@ -268,10 +268,10 @@ BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfM
     if (row.robustness)
       row.inputs += "; model undefined: " + std::string(describe(singularityOf(s, model)));
   };
-  BrdfCheck out = brdfCheckOf(comparer.finish(), approximation_of, options.strict, place);
+  const std::vector<TermStats> all = comparer.finish();
+  BrdfCheck out = brdfCheckOf(all, approximation_of, options.strict, place);
   if (options.keep_partials) {
     const std::vector<AccumulatorState> states = comparer.states();
-    const std::vector<TermStats> all = comparer.finish();
     for (size_t t = 0; t < all.size(); ++t) {
       // Every term as a row, an approximated one too, with its worst value's place.
       PartialTerm p{Row{"", all[t], "", ""}, states[t]};

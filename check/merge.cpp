@@ -208,14 +208,9 @@ StageResult mergeStage(const std::vector<StagePiece>& pieces) {
   if (!split && !owner)
     throw InputError("merge: stage " + pieces.front().stage->id + ": no shard ran its checks");
   const StageResult& base = split ? *pieces.front().stage : *owner->stage;
-  StageResult out;
-  out.id = base.id;
-  out.title = base.title;
-  out.parameters = base.parameters;
-  out.rows = base.rows;
-  out.measurements = base.measurements;
-  out.images = base.images;
-  out.tables = base.tables;
+  StageResult out = base;  // its checks, images and tables; not a shard's any more
+  out.shard.reset();
+  out.partials.clear();
   if (split) mergeSplitSweep(out, pieces);
   out.mutants = mergedMutants(pieces);
   out.timing = mergedTiming(pieces);

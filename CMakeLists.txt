@@ -87,7 +87,7 @@ target_link_libraries(pbrcheck_io PUBLIC nlohmann_json::nlohmann_json OpenImageI
 # scene/: scene files, --set overrides, the built-in default scene, meshes (UV sphere, glTF through
 # tinygltf) and textures (procedural maps, image files).
 pbrcheck_library(pbrcheck_scene scene/scene.cpp scene/mesh.cpp scene/textures.cpp)
-target_link_libraries(pbrcheck_scene PUBLIC pbrcheck_io glm::glm PRIVATE TinyGLTF::TinyGLTF)
+target_link_libraries(pbrcheck_scene PUBLIC pbrcheck_io glm::glm PRIVATE TinyGLTF::TinyGLTF TBB::tbb)
 target_compile_definitions(pbrcheck_scene PRIVATE PBRCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # gpu/: headless OpenGL 4.5 through EGL, shaders with #include.

@@ -6,10 +6,14 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <tuple>
+
+#include <tbb/parallel_for.h>
 
 #include "io/error.h"
 #include "reference/cube_sampling.h"
 #include "reference/cubemap.h"
+#include "util/memo.h"
 
 namespace pbrcheck::ibl {
 namespace {
@@ -123,14 +127,17 @@ glm::dvec3 builtinRadiance(const std::string& name, const glm::dvec3& d) {
   return gradient(d);
 }
 
-Image builtinEnvironment(const std::string& name, int width, int height) {
+namespace {
+
+Image generateBuiltin(const std::string& name, int width, int height) {
   Image img;
   img.width = width;
   img.height = height;
   img.channels = 3;
   img.pixels.resize(static_cast<size_t>(width) * height * 3);
   constexpr int kSub = 4;
-  for (int y = 0; y < height; ++y) {
+  // Rows in parallel: each texel is its own, so the image does not depend on the thread count.
+  tbb::parallel_for(0, height, [&](int y) {
     const double c0 = std::cos(kPi * y / height), c1 = std::cos(kPi * (y + 1) / height);
     for (int x = 0; x < width; ++x) {
       glm::dvec3 sum(0.0);
@@ -144,8 +151,16 @@ Image builtinEnvironment(const std::string& name, int width, int height) {
       sum /= kSub * kSub;
       for (int c = 0; c < 3; ++c) img.at(x, y, c) = static_cast<float>(sum[c]);
     }
-  }
+  });
   return img;
+}
+
+}  // namespace
+
+Image builtinEnvironment(const std::string& name, int width, int height) {
+  // Every Renderer and bake of a run asks for the same few: each generated once (util/memo.h).
+  static util::Memo<std::tuple<std::string, int, int>, Image> memo;
+  return *memo.get({name, width, height}, [&] { return generateBuiltin(name, width, height); });
 }
 
 Image loadEnvironment(const std::string& spec, const ImageReadOptions& options) {

@@ -12,8 +12,12 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include <tbb/parallel_for.h>
 
 #include "io/error.h"
+#include "util/memo.h"
 
 namespace pbrcheck::scene {
 namespace {
@@ -167,12 +171,14 @@ template <class Texel>
 Image generate(const Grid& g, int channels, const Texel& texel) {
   Image image{g.width, g.height, channels, {}};
   image.pixels.resize(static_cast<size_t>(g.width) * g.height * channels);
-  std::array<double, 3> value{};
-  for (int y = 0; y < g.height; ++y)
+  // Rows in parallel: each texel is its own, so the image does not depend on the thread count.
+  tbb::parallel_for(0, g.height, [&](int y) {
+    std::array<double, 3> value{};
     for (int x = 0; x < g.width; ++x) {
       texel(x, y, value);
       for (int c = 0; c < channels; ++c) image.at(x, y, c) = static_cast<float>(value[c]);
     }
+  });
   return image;
 }
 
@@ -209,7 +215,9 @@ Image channelOf(const Image& image, int channel) {
 
 }  // namespace
 
-Image proceduralMap(MapKind kind, int height) {
+namespace {
+
+Image generateMap(MapKind kind, int height) {
   if (height < 8 || height > 8192)
     throw std::invalid_argument("proceduralMap: height " + std::to_string(height) +
                                 " is outside [8, 8192]");
@@ -251,6 +259,14 @@ Image proceduralMap(MapKind kind, int height) {
                       [&](int x, int y, Texel& out) { out[0] = stoneHeight(g.u(x), g.v(y)); });
   }
   throw std::invalid_argument("proceduralMap: unknown map kind");
+}
+
+}  // namespace
+
+Image proceduralMap(MapKind kind, int height) {
+  // Every Renderer of a run draws the same maps: each generated once (util/memo.h).
+  static util::Memo<std::pair<MapKind, int>, Image> memo;
+  return *memo.get({kind, height}, [&] { return generateMap(kind, height); });
 }
 
 Image loadMapImage(const fs::path& file, MapKind kind, int channel) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -86,39 +87,72 @@ void addRow(int64_t i, size_t t, const BrdfTermLayout& layout, const float* gpu,
 // its own arithmetic; shadePointLight, end to end, starts from the raw sample. The approximated
 // rows first, against the exact model; then the others around the shader's own values of them
 // (check/approximations.h).
-void compareSample(int64_t i, const BrdfSample& s, const glm::vec4* record,
+void compareAround(int64_t i, BrdfTermInputs in, const glm::vec4* record,
                    const BrdfTermLayout& layout, const ref::BrdfModel& model,
                    const ApproximatedRows& approximated, std::vector<TermAccumulator>& acc) {
-  if (singularityOf(s, model) != Singularity::kNone) {
-    checkRobustness(i, record, layout, acc.back());
-    return;
-  }
-  BrdfTermInputs in = termInputs(s, record, layout, model);
-  const double NoV = std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
-  for (auto& a : acc) a.setProfileContext(s.color_roughness.w, NoV);
   float gpu[kMaxComponents];
   G ref[kMaxComponents];
   ref::TermDeviations deviations;
   ref::BrdfModel around = model;
-  if (!approximated.empty()) {
-    around.deviations = &deviations;
-    BrdfTermInputs in_around = in;
-    in_around.model = &around;
-    G ref_around[kMaxComponents];
-    for (size_t t = 0; t < layout.terms.size(); ++t) {
-      if (!approximated.of(t) || !evaluateRow(t, in, record, layout, gpu, ref)) continue;
-      addRow(i, t, layout, gpu, ref, acc[t]);
-      // Its deviation from the model around the approximations before it (a lobe of an
-      // approximated Fresnel that is itself declared an approximation).
-      layout.terms[t]->reference(in_around, gpu, ref_around);
-      approximated.setDeviation(t, gpu, ref_around, deviations);
-    }
-    approximated.finish(in.gpu, deviations);
-    in.model = &around;
+  around.deviations = &deviations;
+  BrdfTermInputs in_around = in;
+  in_around.model = &around;
+  G ref_around[kMaxComponents];
+  for (size_t t = 0; t < layout.terms.size(); ++t) {
+    if (!approximated.of(t) || !evaluateRow(t, in, record, layout, gpu, ref)) continue;
+    addRow(i, t, layout, gpu, ref, acc[t]);
+    // Its deviation from the model around the approximations before it (a lobe of an
+    // approximated Fresnel that is itself declared an approximation).
+    layout.terms[t]->reference(in_around, gpu, ref_around);
+    approximated.setDeviation(t, gpu, ref_around, deviations);
   }
+  approximated.finish(in.gpu, deviations);
+  in.model = &around;
   for (size_t t = 0; t < layout.terms.size(); ++t)
     if (!approximated.of(t) && evaluateRow(t, in, record, layout, gpu, ref))
       addRow(i, t, layout, gpu, ref, acc[t]);
+}
+
+// The rows of configuration i without approximations: each from the cache `reuse` where its
+// inputs are the recorded ones (check/brdf_reference_cache.h), otherwise evaluated (and kept in
+// `record_into`); the inputs are only formed where a row is evaluated.
+void compareExact(int64_t i, const BrdfSample& s, const glm::vec4* record,
+                  const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                  const ReferenceReuse& cache, std::vector<TermAccumulator>& acc) {
+  float gpu[kMaxComponents];
+  G ref[kMaxComponents];
+  std::optional<BrdfTermInputs> in;
+  if (cache.record_into) cache.record_into->storeRecord(i, record);
+  for (size_t t = 0; t < layout.terms.size(); ++t) {
+    if (cache.reuse && cache.reuse->sameInputs(i, t, record)) {
+      if (!cache.reuse->compared(i, t)) continue;
+      const glm::vec4* slots = record + layout.first_slot[t];
+      for (size_t k = 0; k < layout.terms[t]->components.size(); ++k) gpu[k] = slots[k / 4][k % 4];
+      addRow(i, t, layout, gpu, cache.reuse->values(i, t), acc[t]);
+      continue;
+    }
+    if (!in) in = termInputs(s, record, layout, model);
+    const bool compared = evaluateRow(t, *in, record, layout, gpu, ref);
+    if (compared) addRow(i, t, layout, gpu, ref, acc[t]);
+    if (cache.record_into) cache.record_into->storeRow(i, t, compared, ref);
+  }
+}
+
+void compareSample(int64_t i, const BrdfSample& s, const glm::vec4* record,
+                   const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                   const ApproximatedRows& approximated, const ReferenceReuse& cache,
+                   std::vector<TermAccumulator>& acc) {
+  if (singularityOf(s, model) != Singularity::kNone) {
+    checkRobustness(i, record, layout, acc.back());
+    return;
+  }
+  const double NoV = std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
+  for (auto& a : acc) a.setProfileContext(s.color_roughness.w, NoV);
+  if (approximated.empty())
+    compareExact(i, s, record, layout, model, cache, acc);
+  else
+    compareAround(i, termInputs(s, record, layout, model), record, layout, model, approximated,
+                  acc);
 }
 
 std::string fmt(double x) {
@@ -191,12 +225,17 @@ const std::vector<glm::vec4>& BrdfKernel::run(const std::vector<BrdfSample>& sam
 }
 
 BrdfComparer::BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                           std::vector<Approximation> approximations)
+                           std::vector<Approximation> approximations, ReferenceReuse cache)
     : layout_(layout),
       model_(model),
       approximations_(std::move(approximations)),
       approximated_(layout_, approximations_),
-      total_(accumulatorsOf(layout_, approximated_)) {}
+      cache_(approximations_.empty() ? cache : ReferenceReuse{}),
+      total_(accumulatorsOf(layout_, approximated_)) {
+  if (cache_.reuse && !cache_.reuse->sameLayout(layout_)) cache_.reuse = nullptr;
+  if (cache_.record_into && !cache_.record_into->sameLayout(layout_))
+    throw std::invalid_argument("BrdfComparer: a reference cache of another layout");
+}
 
 void BrdfComparer::add(int64_t first, const std::vector<BrdfSample>& samples,
                        const std::vector<glm::vec4>& records) {
@@ -205,7 +244,7 @@ void BrdfComparer::add(int64_t first, const std::vector<BrdfSample>& samples,
                     [&](int64_t k, std::vector<TermAccumulator>& acc) {
                       const auto u = static_cast<size_t>(k);
                       compareSample(first + k, samples[u], &records[u * stride], layout_, model_,
-                                    approximated_, acc);
+                                    approximated_, cache_, acc);
                     });
 }
 
@@ -244,7 +283,7 @@ BrdfCheck brdfCheckOf(std::vector<TermStats> all,
 
 BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
                     const BrdfCheckOptions& options, util::Progress& progress) {
-  BrdfComparer comparer(kernel.layout(), model, options.approximations);
+  BrdfComparer comparer(kernel.layout(), model, options.approximations, options.reference);
   const IndexRange range = options.configurations.value_or(IndexRange{0, sweep.count});
   if (range.begin % kBrdfChunk != 0 || range.begin < 0 || range.end > sweep.count)
     throw std::invalid_argument("checkBrdf: configurations not on a chunk of the sweep");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "check/approximations.h"
+#include "check/brdf_reference_cache.h"
 #include "check/brdf_terms.h"
 #include "check/shard.h"
 #include "check/stage.h"
@@ -49,12 +50,19 @@ class BrdfKernel {
   std::vector<glm::vec4> records_;
 };
 
+// The reference values a check keeps for later checks of the same sweep and model, or reads back
+// (check/brdf_reference_cache.h); neither where the check has approximations.
+struct ReferenceReuse {
+  BrdfReferenceCache* record_into = nullptr;  // filled by this check
+  const BrdfReferenceCache* reuse = nullptr;  // a check of another shader on the same sweep
+};
+
 // Accumulates the comparison over batches of a sweep. The reference evaluation is
 // multi-threaded; statistics merge in sample order, so they do not depend on the thread count.
 class BrdfComparer {
  public:
   BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& model,
-               std::vector<Approximation> approximations = {});
+               std::vector<Approximation> approximations = {}, ReferenceReuse cache = {});
   BrdfComparer(const BrdfComparer&) = delete;  // approximated_ points into approximations_
   BrdfComparer& operator=(const BrdfComparer&) = delete;
   void add(int64_t first_index, const std::vector<BrdfSample>& samples,
@@ -67,6 +75,7 @@ class BrdfComparer {
   ref::BrdfModel model_;
   std::vector<Approximation> approximations_;
   ApproximatedRows approximated_;  // points into approximations_
+  ReferenceReuse cache_;
   std::vector<TermAccumulator> total_;
 };
 
@@ -78,6 +87,7 @@ struct BrdfCheckOptions {
   // a multiple of the chunk the statistics merge in (kBrdfChunk); the whole sweep where absent.
   std::optional<IndexRange> configurations;
   bool keep_partials = false;  // BrdfCheck::partials too, for check/merge.h
+  ReferenceReuse reference;    // the same sweep and model's reference values, kept or reused
 };
 
 // The configurations one thread compares before its statistics merge in order with the others'.

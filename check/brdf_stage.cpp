@@ -30,7 +30,8 @@ nlohmann::json toleranceJson() {
 
 MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const SweepSpec& sweep,
                         const ref::BrdfModel& model,
-                        const std::vector<Approximation>& approximations) {
+                        const std::vector<Approximation>& approximations,
+                        const BrdfReferenceCache* reference) {
   const BrdfUnderTest mutated = applyMutant(base, mutant);
   std::optional<BrdfKernel> kernel;
   try {
@@ -40,6 +41,7 @@ MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const S
   }
   BrdfCheckOptions options;
   options.approximations = approximations;
+  options.reference.reuse = reference;
   const BrdfCheck check = checkBrdf(*kernel, sweep, model, options, util::silentProgress());
   return mutantOutcome(mutant, check.rows, check.approximations);
 }
@@ -56,6 +58,8 @@ StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
                   {"strict", o.strict},
                   {"approximations", toJson(o.approximations)},
                   {"tolerance", toleranceJson()}};
+  // The checked shader's reference values, for the mutants (check/brdf_reference_cache.h).
+  std::optional<BrdfReferenceCache> reference;
   {
     BrdfKernel kernel(o.brdf);
     BrdfCheckOptions options;
@@ -66,6 +70,11 @@ StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
       options.keep_partials = true;
       recordPart(r, o.part, options.configurations);
     }
+    const IndexRange range = options.configurations.value_or(IndexRange{0, o.sweep.count});
+    if (o.mutants && o.approximations.empty() &&
+        BrdfReferenceCache::bytesFor(kernel.layout(), range.size()) <=
+            BrdfReferenceCache::kMaxBytes)
+      options.reference.record_into = &reference.emplace(kernel.layout(), range);
     progress.start("BRDF sweep",
                    options.configurations ? options.configurations->size() : o.sweep.count);
     BrdfCheck check = checkBrdf(kernel, o.sweep, o.model, options, progress);
@@ -76,9 +85,11 @@ StageResult runBrdfStage(const BrdfStageOptions& o, util::Progress& progress) {
   }
   r.timing.phases.push_back({"sweep", clock.seconds()});
   if (o.mutants)
-    runMutants(
-        r, o.mutants->mutants, o.part, "BRDF mutants", "mutants", progress,
-        [&](const Mutant& m) { return runMutant(o.brdf, m, o.sweep, o.model, o.approximations); });
+    runMutants(r, o.mutants->mutants, o.part, "BRDF mutants", "mutants", progress,
+               [&](const Mutant& m) {
+                 return runMutant(o.brdf, m, o.sweep, o.model, o.approximations,
+                                  reference ? &*reference : nullptr);
+               });
   r.timing.seconds = clock.seconds();
   return r;
 }

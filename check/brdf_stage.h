@@ -32,10 +32,13 @@ StageResult runBrdfStage(const BrdfStageOptions& options, util::Progress& progre
 
 std::filesystem::path shippedMutantsFile();  // brdf/mutants.json
 
-// One mutant of `base` over the sweep: caught when any row or measurement fails.
+// One mutant of `base` over the sweep: caught when any row or measurement fails. `reference`, a
+// check of `base` over the same sweep and model, gives the reference values of the rows whose
+// inputs the mutant leaves as they were (check/brdf_reference_cache.h): the same outcome, sooner.
 MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const SweepSpec& sweep,
                         const ref::BrdfModel& model,
-                        const std::vector<Approximation>& approximations = {});
+                        const std::vector<Approximation>& approximations = {},
+                        const BrdfReferenceCache* reference = nullptr);
 
 // The reference model and the tolerance rule, as a stage's parameters record them.
 nlohmann::json toJson(const ref::BrdfModel& model);

@@ -110,6 +110,7 @@ std::vector<BrdfTerm> makeTerms() {
                  r[3] =
                      ref::clamp(ref::dot(in.gpu.f0, ref::splat(G(50.0) * G(0.33))), G(0.0), G(1.0));
                }});
+  t.back().reads_own_values = true;  // its f90, the GPU's, is the Schlick term's input
   // The BRDF terms are compared on their domain, NoL > 0: below the horizon a shader may return
   // anything for f (Filament's D V F form does not vanish there), since only f NoL = 0 is seen,
   // and that the radiance row checks.

@@ -56,6 +56,9 @@ struct BrdfTerm {
   // The reference values of the components, in order; `gpu` holds the GPU's own values of the
   // row's components, for a row whose later components take an earlier one as input.
   std::function<void(const BrdfTermInputs&, const float* gpu, ref::GlslFloat* values)> reference;
+  // Whether `reference` reads `gpu`: otherwise its values depend on the inputs alone, which lets a
+  // mutant that changes only this row's values reuse them (check/brdf_reference_cache.h).
+  bool reads_own_values = false;
 
   int slots() const { return static_cast<int>((components.size() + 3) / 4); }
 };

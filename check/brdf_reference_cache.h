@@ -1,0 +1,61 @@
+// The reference values of one BRDF check, kept for the mutants of the same sweep.
+//
+// A row's reference reads the configuration, the model and, from the GPU's record, the slots of
+// the intermediates (the rows computeSceneVectors, computeF0 and pointLightAttenuation; see
+// termInputs in check/brdf_terms.h) and, for a row that says so (BrdfTerm::reads_own_values), of
+// its own components. Where a mutant's record holds the same bits in those slots as the checked
+// shader's, the row's reference values are the checked shader's, bit for bit, and are read back
+// here instead of recomputed: a mutant of D_GGX recomputes D_GGX's reference only where it
+// changed the inputs, and shadePointLight's (from the configuration alone) never. The statistics
+// are then the ones a full recomputation gives.
+#pragma once
+
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "check/brdf_terms.h"
+#include "check/shard.h"
+#include "reference/glsl_float.h"
+
+namespace pbrcheck::check {
+
+class BrdfReferenceCache {
+ public:
+  // Bytes a cache of `configurations` takes for `layout`; a run keeps one only below kMaxBytes.
+  static int64_t bytesFor(const BrdfTermLayout& layout, int64_t configurations);
+  static constexpr int64_t kMaxBytes = int64_t{192} << 20;
+
+  BrdfReferenceCache(const BrdfTermLayout& layout, IndexRange configurations);
+
+  // Whether `layout` has this cache's rows in this order (a mutant that drops an optional row
+  // does not).
+  bool sameLayout(const BrdfTermLayout& layout) const;
+  bool holds(int64_t i) const { return i >= range_.begin && i < range_.end; }
+
+  // Recording, by the checked shader's run (each configuration by one thread).
+  void storeRecord(int64_t i, const glm::vec4* record);
+  void storeRow(int64_t i, size_t t, bool compared, const ref::GlslFloat* values);
+
+  // Reading: whether row t of configuration i reads the same bits in `record` as recorded, and
+  // then whether it was compared (inside its domain) and its values.
+  bool sameInputs(int64_t i, size_t t, const glm::vec4* record) const;
+  bool compared(int64_t i, size_t t) const;
+  const ref::GlslFloat* values(int64_t i, size_t t) const;
+
+ private:
+  size_t at(int64_t i) const { return static_cast<size_t>(i - range_.begin); }
+  std::vector<const BrdfTerm*> terms_;
+  IndexRange range_;
+  int slots_ = 0;
+  std::vector<std::pair<int, int>> input_slots_;  // [first, end) of the intermediates' slots
+  std::vector<int> first_slot_, slot_count_;      // per row, its own slots
+  std::vector<size_t> first_value_;               // per row, its first value in a configuration
+  size_t values_per_configuration_ = 0;
+  std::vector<glm::vec4> records_;
+  std::vector<ref::GlslFloat> values_;
+  std::vector<uint8_t> compared_;
+};
+
+}  // namespace pbrcheck::check

@@ -19,32 +19,47 @@ size_t componentsOf(const BrdfTermLayout& layout) {
   return n;
 }
 
-bool sameBits(const glm::vec4* a, const glm::vec4* b, int first, int end) {
-  return std::memcmp(a + first, b + first, static_cast<size_t>(end - first) * sizeof(glm::vec4)) ==
-         0;
+// The slots a row's reference may read: the intermediates', and its own where it reads them.
+std::vector<std::pair<int, int>> keptSlots(const BrdfTermLayout& layout) {
+  std::vector<std::pair<int, int>> kept;
+  for (int first : {layout.vectors_slot, layout.f0_slot, layout.light_slot})
+    kept.push_back(rowSlots(layout, first));
+  for (size_t t = 0; t < layout.terms.size(); ++t)
+    if (layout.terms[t]->reads_own_values)
+      kept.emplace_back(layout.first_slot[t], layout.first_slot[t] + layout.terms[t]->slots());
+  return kept;
+}
+
+int slotCount(const std::vector<std::pair<int, int>>& ranges) {
+  int n = 0;
+  for (const auto& [first, end] : ranges) n += end - first;
+  return n;
 }
 
 }  // namespace
 
 int64_t BrdfReferenceCache::bytesFor(const BrdfTermLayout& layout, int64_t configurations) {
   const auto per =
-      static_cast<int64_t>(static_cast<size_t>(layout.slots) * sizeof(glm::vec4) +
+      static_cast<int64_t>(static_cast<size_t>(slotCount(keptSlots(layout))) * sizeof(glm::vec4) +
                            componentsOf(layout) * sizeof(ref::GlslFloat) + layout.terms.size());
   return per * configurations;
 }
 
 BrdfReferenceCache::BrdfReferenceCache(const BrdfTermLayout& layout, IndexRange configurations)
-    : terms_(layout.terms), range_(configurations), slots_(layout.slots) {
-  for (int first : {layout.vectors_slot, layout.f0_slot, layout.light_slot})
-    input_slots_.push_back(rowSlots(layout, first));
+    : terms_(layout.terms),
+      range_(configurations),
+      slots_(layout.slots),
+      first_slot_(layout.first_slot),
+      kept_(keptSlots(layout)),
+      kept_slots_(static_cast<size_t>(slotCount(kept_))) {
+  size_t next_own = 3;  // keptSlots: the three intermediates first
   for (size_t t = 0; t < layout.terms.size(); ++t) {
-    first_slot_.push_back(layout.first_slot[t]);
-    slot_count_.push_back(layout.terms[t]->slots());
+    own_.push_back(layout.terms[t]->reads_own_values ? next_own++ : 0);
     first_value_.push_back(values_per_configuration_);
     values_per_configuration_ += layout.terms[t]->components.size();
   }
   const auto n = static_cast<size_t>(range_.size());
-  records_.resize(n * static_cast<size_t>(slots_));
+  records_.resize(n * kept_slots_);
   values_.resize(n * values_per_configuration_);
   compared_.assign(n * terms_.size(), 0);
 }
@@ -54,8 +69,11 @@ bool BrdfReferenceCache::sameLayout(const BrdfTermLayout& layout) const {
 }
 
 void BrdfReferenceCache::storeRecord(int64_t i, const glm::vec4* record) {
-  std::memcpy(&records_[at(i) * static_cast<size_t>(slots_)], record,
-              static_cast<size_t>(slots_) * sizeof(glm::vec4));
+  glm::vec4* out = &records_[at(i) * kept_slots_];
+  for (const auto& [first, end] : kept_) {
+    std::memcpy(out, record + first, static_cast<size_t>(end - first) * sizeof(glm::vec4));
+    out += end - first;
+  }
 }
 
 void BrdfReferenceCache::storeRow(int64_t i, size_t t, bool compared,
@@ -68,11 +86,15 @@ void BrdfReferenceCache::storeRow(int64_t i, size_t t, bool compared,
 
 bool BrdfReferenceCache::sameInputs(int64_t i, size_t t, const glm::vec4* record) const {
   if (!holds(i)) return false;
-  const glm::vec4* kept = &records_[at(i) * static_cast<size_t>(slots_)];
-  for (const auto& [first, end] : input_slots_)
-    if (!sameBits(kept, record, first, end)) return false;
-  return !terms_[t]->reads_own_values ||
-         sameBits(kept, record, first_slot_[t], first_slot_[t] + slot_count_[t]);
+  const glm::vec4* kept = &records_[at(i) * kept_slots_];
+  for (size_t r = 0; r < kept_.size(); ++r) {
+    const auto [first, end] = kept_[r];
+    const auto bytes = static_cast<size_t>(end - first) * sizeof(glm::vec4);
+    // The intermediates always; of the rows' own slots, row t's only.
+    if ((r < 3 || r == own_[t]) && std::memcmp(kept, record + first, bytes) != 0) return false;
+    kept += end - first;
+  }
+  return true;
 }
 
 bool BrdfReferenceCache::compared(int64_t i, size_t t) const {

@@ -49,11 +49,15 @@ class BrdfReferenceCache {
   std::vector<const BrdfTerm*> terms_;
   IndexRange range_;
   int slots_ = 0;
-  std::vector<std::pair<int, int>> input_slots_;  // [first, end) of the intermediates' slots
-  std::vector<int> first_slot_, slot_count_;      // per row, its own slots
-  std::vector<size_t> first_value_;               // per row, its first value in a configuration
+  std::vector<int> first_slot_;
+  // The record's slots kept, [first, end) each: the intermediates', then the own slots of each
+  // row that reads them; `own_` is each row's index into `kept_` (0: none, only intermediates).
+  std::vector<std::pair<int, int>> kept_;
+  std::vector<size_t> own_;
+  size_t kept_slots_ = 0;
+  std::vector<size_t> first_value_;  // per row, its first value in a configuration
   size_t values_per_configuration_ = 0;
-  std::vector<glm::vec4> records_;
+  std::vector<glm::vec4> records_;  // the kept slots of each configuration
   std::vector<ref::GlslFloat> values_;
   std::vector<uint8_t> compared_;
 };

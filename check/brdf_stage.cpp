@@ -42,6 +42,9 @@ MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const S
   BrdfCheckOptions options;
   options.approximations = approximations;
   options.reference.reuse = reference;
+  // Smaller batches than the stage's own check: a mutant's buffers are allocated afresh for each
+  // of them, and the statistics merge in whole chunks, the same for any batch of whole chunks.
+  options.batch = 8 * kBrdfChunk;
   const BrdfCheck check = checkBrdf(*kernel, sweep, model, options, util::silentProgress());
   return mutantOutcome(mutant, check.rows, check.approximations);
 }

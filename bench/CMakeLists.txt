@@ -31,3 +31,9 @@ target_link_libraries(bench_ab_power PRIVATE pbrcheck_ab)
 add_executable(bench_store bench_store.cpp ${CMAKE_SOURCE_DIR}/tests/support/postgres_server.cpp)
 target_compile_options(bench_store PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(bench_store PRIVATE pbrcheck_store pbrcheck_htmlreport benchmark::benchmark)
+
+# Cost against size: the BRDF check against configurations, the frame check against pixels, with
+# the fitted growth exponents (issue 15, item 4).
+add_executable(bench_growth bench_growth.cpp)
+target_compile_options(bench_growth PRIVATE ${PBRCHECK_WARNINGS})
+target_link_libraries(bench_growth PRIVATE pbrcheck_check benchmark::benchmark)

@@ -254,6 +254,10 @@ std::vector<TermStats> BrdfComparer::finish() const {
   return out;
 }
 
+void BrdfComparer::keepOutcomeOnly() {
+  for (auto& t : total_) t.keepOutcomeOnly();
+}
+
 std::vector<AccumulatorState> BrdfComparer::states() const {
   std::vector<AccumulatorState> out;
   for (const auto& t : total_) out.push_back(t.state());
@@ -284,6 +288,7 @@ BrdfCheck brdfCheckOf(std::vector<TermStats> all,
 BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
                     const BrdfCheckOptions& options, util::Progress& progress) {
   BrdfComparer comparer(kernel.layout(), model, options.approximations, options.reference);
+  if (options.outcome_only) comparer.keepOutcomeOnly();
   const IndexRange range = options.configurations.value_or(IndexRange{0, sweep.count});
   if (range.begin % kBrdfChunk != 0 || range.begin < 0 || range.end > sweep.count)
     throw std::invalid_argument("checkBrdf: configurations not on a chunk of the sweep");

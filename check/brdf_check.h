@@ -69,6 +69,7 @@ class BrdfComparer {
            const std::vector<glm::vec4>& records);
   std::vector<TermStats> finish() const;
   std::vector<AccumulatorState> states() const;
+  void keepOutcomeOnly();  // TermAccumulator::keepOutcomeOnly for every row
 
  private:
   BrdfTermLayout layout_;
@@ -88,6 +89,9 @@ struct BrdfCheckOptions {
   std::optional<IndexRange> configurations;
   bool keep_partials = false;  // BrdfCheck::partials too, for check/merge.h
   ReferenceReuse reference;    // the same sweep and model's reference values, kept or reused
+  // Only the statistics a verdict and a mutant's outcome read (TermAccumulator::keepOutcomeOnly):
+  // for a mutant, whose rows are not kept.
+  bool outcome_only = false;
 };
 
 // The configurations one thread compares before its statistics merge in order with the others'.

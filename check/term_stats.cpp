@@ -126,6 +126,7 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
   if (w.ratio > 1.0) ++s_.failures;
   s_.max_relative = std::max(s_.max_relative, w.relative);
   s_.max_bound_ratio = std::max(s_.max_bound_ratio, w.ratio);
+  if (outcome_only_) return w.ratio;
   size_t bin = 0;
   if (w.relative > 0.0) {
     const double position = (std::log10(w.relative) - kMinExponent) * kBinsPerDecade;

@@ -114,8 +114,14 @@ class TermAccumulator {
   void setProfileContext(double roughness, double NoV);
   void merge(const TermAccumulator& later);
   TermAccumulator emptyCopy() const {
-    return TermAccumulator(s_.term, s_.components, s_.bias.checked);
+    TermAccumulator e(s_.term, s_.components, s_.bias.checked);
+    e.outcome_only_ = outcome_only_;
+    return e;
   }
+  // Keep only what a row's verdict and a mutant's outcome read (check/stage.h mutantOutcome): the
+  // counts, the failures, the largest err/tol and the bias statistic; no histogram (p99), worst
+  // values or profiles (empty in finish()'s statistics).
+  void keepOutcomeOnly() { outcome_only_ = true; }
   TermStats finish() const;
 
   // Everything finish() does not keep, and the accumulator rebuilt from both: resumed(x.finish(),
@@ -143,6 +149,7 @@ class TermAccumulator {
   std::array<ExactSum, kSums> merged_;
   double sum(Sum s) const;
   int roughness_bin_ = -1, NoV_bin_ = -1;
+  bool outcome_only_ = false;
 };
 
 // Runs add(k, rows) for k in [0, count) in parallel chunks, each into its own copy of `rows`,

@@ -2,7 +2,8 @@
 // row's inputs as they were (check/brdf_reference_cache.h). Two properties make that exact: a row
 // that does not declare BrdfTerm::reads_own_values computes the same reference whatever the GPU's
 // values of the row are, and a mutant's statistics with the cache are those of a full
-// recomputation, row by row, for every shipped mutant.
+// recomputation, row by row, for every shipped mutant; so is its outcome as the stage computes it
+// (the cache, and only the statistics an outcome reads).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -106,6 +107,14 @@ TEST_F(BrdfReferenceReuse, EveryMutantHasTheStatisticsOfAFullRecomputation) {
           << m.id << ": " << full.rows[r].name();
       reused_rows_differ += reports::toJson(full.rows[r]) != reports::toJson(plain.rows[r]);
     }
+    // What the stage runs (the cache, and only the statistics an outcome reads) gives the outcome
+    // of the full statistics.
+    const MutantOutcome staged = runMutant(shippedBrdf(), m, sweep, model, {}, &cache);
+    const MutantOutcome whole = mutantOutcome(m, full.rows);
+    EXPECT_EQ(staged.caught_by, whole.caught_by) << m.id;
+    EXPECT_EQ(staged.failures, whole.failures) << m.id;
+    EXPECT_EQ(staged.max_bound_ratio, whole.max_bound_ratio) << m.id;
+    EXPECT_EQ(staged.max_bias_ratio, whole.max_bias_ratio) << m.id;
   }
   // The mutants change rows (so the cache is read for configurations whose inputs did change).
   EXPECT_GT(reused_rows_differ, 36);

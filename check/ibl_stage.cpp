@@ -289,16 +289,22 @@ void addIblChecks(StageResult& r, const IblStageOptions& o, const ref::BrdfModel
   }
   progress.finish();
 
-  const util::Stopwatch accuracy_clock;
+  util::Stopwatch clock;
+  auto phase = [&](std::string name) {
+    r.timing.phases.push_back({std::move(name), clock.seconds()});
+    clock.restart();
+  };
   const AccuracyThresholds thresholds = loadAccuracyThresholds();
   progress.start("IBL accuracy", static_cast<int64_t>(o.accuracy_environments.size()), false);
   addShippedBake(r, o, model, images, thresholds, progress);
+  phase("accuracy: the shipped bake against the truth");
   addSplitSum(r, o, model, images, thresholds.split_sum_max_rel, progress);
+  phase("accuracy: the split sum against the full integral");
   progress.relabel("IBL accuracy: white furnace");
   addFurnace(r, o, model, lookups, thresholds);
   captionAccuracy(r);
   progress.finish();
-  r.timing.phases.push_back({"accuracy", accuracy_clock.seconds()});
+  phase("accuracy: the white furnace");
 }
 
 }  // namespace

@@ -32,16 +32,29 @@ TEST(MutantSet, AtLeastTwelveMutantsEachApplyingExactlyOnce) {
   }
 }
 
-// Each mutant's outcome over the default sweep, computed once for the suite.
+// Each mutant's outcome over the default sweep, computed once for the suite, as `validate
+// --mutants` computes it: with the shipped shader's reference values where the mutant leaves a
+// row's inputs alone (brdf_reference_cache_test shows the outcome is the full recomputation's).
 class Mutant : public test::GpuSuite, public ::testing::WithParamInterface<size_t> {
  protected:
+  static const BrdfReferenceCache& shippedReference() {
+    static const BrdfReferenceCache cache = [] {
+      BrdfKernel kernel(shippedBrdf());
+      BrdfReferenceCache c(kernel.layout(), {0, defaultSweep().count});
+      BrdfCheckOptions options;
+      options.reference.record_into = &c;
+      checkBrdf(kernel, defaultSweep(), {}, options, util::silentProgress());
+      return c;
+    }();
+    return cache;
+  }
   static const MutantOutcome& outcome(size_t k) {
     static std::map<size_t, MutantOutcome> outcomes;
     auto it = outcomes.find(k);
     if (it == outcomes.end())
       it = outcomes
-               .emplace(
-                   k, runMutant(shippedBrdf(), shippedMutants().mutants.at(k), defaultSweep(), {}))
+               .emplace(k, runMutant(shippedBrdf(), shippedMutants().mutants.at(k), defaultSweep(),
+                                     {}, {}, &shippedReference()))
                .first;
     return it->second;
   }

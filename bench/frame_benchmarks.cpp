@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <set>
+#include <string>
 #include <thread>
 
 #include "bench/frame_figures.h"
@@ -65,11 +67,21 @@ render::Renderer& rendererFor(const std::string& key, const scene::Scene& s,
   return *it->second;
 }
 
-void frame(benchmark::State& state, render::Renderer& r, int w, int h) {
+// Frames rendered before a benchmark's timed ones. The first call of a case in the process
+// compiles its shaders, sizes the targets and touches the textures: on llvmpipe its first one or
+// two frames take several times longer. A later call (the next repetition, interleaved with other
+// cases) renders one frame to take the switch of variant and size out of the timed ones; measured
+// on llvmpipe, that frame already takes as long as the timed ones, and the three warm-up frames of
+// every call were a third of bench --quick's wall time.
+int warmUpFrames(const std::string& name) {
+  static std::set<std::string> warmed;
+  return warmed.insert(name).second ? 3 : 1;
+}
+
+void frame(benchmark::State& state, const std::string& name, render::Renderer& r, int w, int h) {
   r.setFrameSize(w, h);
-  // Warm-up: the first frames of a variant compile its shaders, size the targets and touch the
-  // textures (on llvmpipe the first one or two frames take several times longer).
-  for (int k = 0; k < 3; ++k) r.renderTimed();
+  const int warm_up = warmUpFrames(name);
+  for (int k = 0; k < warm_up; ++k) r.renderTimed();
   GLuint query = 0;
   glCreateQueries(GL_TIME_ELAPSED, 1, &query);
   double timer_ms = 0.0;
@@ -148,14 +160,14 @@ std::string registerFrameBenchmarks(const FrameBenchOptions& o) {
         c.name,
         [=](benchmark::State& state) {
           if (c.segments > 0) {
-            frame(state,
+            frame(state, c.name,
                   rendererFor("segments" + std::to_string(c.segments), matrixScene(c.segments), o),
                   c.width, c.height);
             return;
           }
           render::Renderer& r = rendererFor("matrix", matrixScene(), o);
           r.setMaterialOverride(c.roughness, c.maps);
-          frame(state, r, c.width, c.height);
+          frame(state, c.name, r, c.width, c.height);
           r.setMaterialOverride(std::nullopt, std::nullopt);
         },
         o.median_interval);
@@ -167,7 +179,7 @@ std::string registerFrameBenchmarks(const FrameBenchOptions& o) {
       registerFrame(
           "Frame/lab/" + resolution(w, h),
           [=, w = w, h = h](benchmark::State& state) {
-            frame(state, rendererFor("lab", lab, o), w, h);
+            frame(state, "Frame/lab/" + resolution(w, h), rendererFor("lab", lab, o), w, h);
           },
           o.median_interval);
     return "lab scene: " + lab_file.string();

@@ -17,11 +17,22 @@ void widen(Vec3<G>& v, double extra) {
   v.z.bound += extra;
 }
 
-// The integers floor() may return on the GPU for x: every floor over [x - bound, x + bound].
-// Empty when the position is not known to within a few cells (then no bound is claimed).
-std::vector<int> floorCandidates(const G& x) {
-  if (!std::isfinite(x.bound) || x.bound > 2.0) return {};
-  std::vector<int> c;
+// A few integers held in place: the candidates below are computed for every filtered sample.
+struct Candidates {
+  int v[5];
+  int n = 0;
+  void push_back(int x) { v[n++] = x; }
+  bool empty() const { return n == 0; }
+  const int* begin() const { return v; }
+  const int* end() const { return v + n; }
+};
+
+// The integers floor() may return on the GPU for x: every floor over [x - bound, x + bound] (at
+// most 5 for a bound of at most 2). Empty when the position is not known to within a few cells
+// (then no bound is claimed).
+Candidates floorCandidates(const G& x) {
+  Candidates c;
+  if (!std::isfinite(x.value) || !std::isfinite(x.bound) || x.bound > 2.0) return c;
   for (double f = std::floor(x.value - x.bound); f <= std::floor(x.value + x.bound); f += 1.0)
     c.push_back(static_cast<int>(f));
   return c;
@@ -55,13 +66,13 @@ int faceCoordinatesOnAxis(const Vec3<double>& r, int axis, double& s, double& t)
 
 // Axes the GPU's major-axis choice may land on: those whose |component| can reach the largest
 // lower end of the others.
-std::vector<int> axisCandidates(const Vec3<G>& d) {
+Candidates axisCandidates(const Vec3<G>& d) {
   const double lo[3] = {std::abs(d.x.value) - d.x.bound, std::abs(d.y.value) - d.y.bound,
                         std::abs(d.z.value) - d.z.bound};
   const double hi[3] = {std::abs(d.x.value) + d.x.bound, std::abs(d.y.value) + d.y.bound,
                         std::abs(d.z.value) + d.z.bound};
   const double best_lo = std::max({lo[0], lo[1], lo[2]});
-  std::vector<int> axes;
+  Candidates axes;
   for (int k = 0; k < 3; ++k)
     if (hi[k] >= best_lo) axes.push_back(k);
   return axes;

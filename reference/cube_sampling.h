@@ -34,14 +34,14 @@ struct Table2DLayout {
 };
 
 template <class T>
-Vec3<T> texel3(const EnvTexels& env, int64_t index) {
+PBRCHECK_HOT Vec3<T> texel3(const EnvTexels& env, int64_t index) {
   const glm::vec4& t = env[static_cast<size_t>(index)];
   return {T(double(t.x)), T(double(t.y)), T(double(t.z))};
 }
 
 template <class T>
-Vec3<T> bilerp(const Vec3<T>& t00, const Vec3<T>& t10, const Vec3<T>& t01, const Vec3<T>& t11, T wx,
-               T wy) {
+PBRCHECK_HOT Vec3<T> bilerp(const Vec3<T>& t00, const Vec3<T>& t10, const Vec3<T>& t01,
+                            const Vec3<T>& t11, T wx, T wy) {
   return mix(mix(t00, t10, wx), mix(t01, t11, wx), wy);
 }
 

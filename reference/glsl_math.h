@@ -58,17 +58,17 @@ inline double boundOf(GlslFloat x) { return x.bound; }
 
 // clamp(x, lo, hi) = min(max(x, lo), hi)  (§8.3)
 template <class T>
-T clamp(T x, T lo, T hi) {
+PBRCHECK_HOT T clamp(T x, T lo, T hi) {
   return min(max(x, lo), hi);
 }
 
 // mix(x, y, a) = x * (1 - a) + y * a  (§8.3)
 template <class T>
-T mix(T x, T y, T a) {
+PBRCHECK_HOT T mix(T x, T y, T a) {
   return x * (T(1.0) - a) + y * a;
 }
 template <class T>
-Vec3<T> mix(const Vec3<T>& x, const Vec3<T>& y, T a) {
+PBRCHECK_HOT Vec3<T> mix(const Vec3<T>& x, const Vec3<T>& y, T a) {
   return {mix(x.x, y.x, a), mix(x.y, y.y, a), mix(x.z, y.z, a)};
 }
 

@@ -116,10 +116,15 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
     const double err = std::abs(gpu - r.value);
     const double allowed = kBoundSafetyFactor * r.bound + ref::kFltMin;
     w.ratio = err / allowed;
+    addToBias(gpu, r);
+    if (outcome_only_) {
+      if (w.ratio > 1.0) ++s_.failures;
+      s_.max_bound_ratio = std::max(s_.max_bound_ratio, w.ratio);
+      return w.ratio;
+    }
     w.relative = err / std::max(std::abs(r.value), kRelativeErrorFloor);
     w.absolute = err;
     s_.max_absolute = std::max(s_.max_absolute, err);
-    addToBias(gpu, r);
     if (std::abs(r.value) >= kRelativeErrorFloor && std::abs(r.value) < 3.4e38)
       s_.max_ulp = std::max(s_.max_ulp, ulpDistance(gpu_f, static_cast<float>(r.value)));
   }

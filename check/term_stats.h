@@ -120,7 +120,8 @@ class TermAccumulator {
   }
   // Keep only what a row's verdict and a mutant's outcome read (check/stage.h mutantOutcome): the
   // counts, the failures, the largest err/tol and the bias statistic; no histogram (p99), worst
-  // values or profiles (empty in finish()'s statistics).
+  // values or profiles (empty in finish()'s statistics), and no largest relative, absolute or ULP
+  // error of a finite pair (0 there).
   void keepOutcomeOnly() { outcome_only_ = true; }
   TermStats finish() const;
 

@@ -82,9 +82,12 @@ Candidates axisCandidates(const Vec3<G>& d) {
 
 Vec3<G> pyramidBilinear(const EnvTexels& env, const PyramidLayout& p, int level, int face, G s,
                         G t) {
-  Vec3<G> r = pyramidBilinearImpl(env, p, level, face, s, t);
+  // pyramidBilinearImpl, with x and y kept for the candidates.
   const int n = p.levelSize(level);
   const G x = s * G(double(n)) - G(0.5), y = t * G(double(n)) - G(0.5);
+  const double fx = std::floor(x.value), fy = std::floor(y.value);
+  Vec3<G> r = pyramidBilinearCell(env, p, level, face, static_cast<int>(fx), static_cast<int>(fy),
+                                  x - G(fx), y - G(fy));
   const auto cxs = floorCandidates(x), cys = floorCandidates(y);
   if (cxs.empty() || cys.empty()) {
     widen(r, INFINITY);
@@ -105,17 +108,19 @@ Vec3<G> pyramidBilinear(const EnvTexels& env, const PyramidLayout& p, int level,
 }
 
 Vec3<G> pyramidTrilinear(const EnvTexels& env, const PyramidLayout& p, const Vec3<G>& dir, G lod) {
-  Vec3<G> r = pyramidTrilinearImpl(env, p, dir, lod);
+  // pyramidTrilinearImpl, with the face, (s, t) and the level kept for the candidates.
+  G s0, t0;
+  const int face0 = cubeFaceCoordinates(dir, s0, t0);
   const G l = clamp(lod, G(0.0), G(double(p.levels - 1)));
+  const double l0 = std::floor(l.value);
+  const int level0 = static_cast<int>(l0);
+  Vec3<G> r = pyramidTrilinearDecided(env, p, face0, s0, t0, level0, l - G(l0));
   const auto levels = floorCandidates(l);
   if (levels.empty()) {
     widen(r, INFINITY);
     return r;
   }
   const Vec3<double> d = valuesOf(dir);
-  G s0, t0;
-  const int face0 = cubeFaceCoordinates(dir, s0, t0);
-  const int level0 = static_cast<int>(std::floor(l.value));
   const Vec3<double> base = valuesOf(r);
   double extra = 0.0;
   for (int axis : axisCandidates(dir)) {

@@ -124,6 +124,7 @@ void compareExact(int64_t i, const BrdfSample& s, const glm::vec4* record,
   std::optional<BrdfTermInputs> in;
   if (cache.record_into) cache.record_into->storeRecord(i, record);
   for (size_t t = 0; t < layout.terms.size(); ++t) {
+    if (t < cache.unchanged.size() && cache.unchanged[t]) continue;  // the cache's row
     if (cache.reuse && cache.reuse->sameInputs(i, t, record)) {
       if (!cache.reuse->compared(i, t)) continue;
       const glm::vec4* slots = record + layout.first_slot[t];
@@ -134,7 +135,7 @@ void compareExact(int64_t i, const BrdfSample& s, const glm::vec4* record,
     if (!in) in = termInputs(s, record, layout, model);
     const bool compared = evaluateRow(t, *in, record, layout, gpu, ref);
     if (compared) addRow(i, t, layout, gpu, ref, acc[t]);
-    if (cache.record_into) cache.record_into->storeRow(i, t, compared, ref);
+    if (cache.record_into) cache.record_into->storeRow(i, t, compared, gpu, ref);
   }
 }
 
@@ -314,6 +315,12 @@ BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfM
   };
   const std::vector<TermStats> all = comparer.finish();
   BrdfCheck out = brdfCheckOf(all, approximation_of, options.strict, place);
+  if (options.approximations.empty()) {
+    const ReferenceReuse& cache = options.reference;
+    for (size_t t = 0; t < cache.unchanged.size() && cache.reuse; ++t)
+      if (cache.unchanged[t]) out.rows.at(t) = cache.reuse->row(t);
+    if (cache.record_into) cache.record_into->storeRows(out.rows);
+  }
   if (options.keep_partials) {
     const std::vector<AccumulatorState> states = comparer.states();
     for (size_t t = 0; t < all.size(); ++t) {
@@ -333,6 +340,37 @@ std::vector<Row> checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref
   options.batch = batch;
   options.strict = strict;
   return checkBrdf(kernel, sweep, model, options, progress).rows;
+}
+
+std::vector<bool> unchangedRows(BrdfKernel& kernel, const SweepSpec& sweep,
+                                const ref::BrdfModel& model, const BrdfReferenceCache& reference,
+                                int64_t batch) {
+  const BrdfTermLayout& layout = kernel.layout();
+  const size_t rows = layout.terms.size();
+  std::vector<bool> unchanged(rows, false);
+  if (!reference.sameLayout(layout) || !reference.holdsRows() || reference.range().begin != 0 ||
+      reference.range().end < sweep.count)
+    return unchanged;
+  unchanged.assign(rows, true);
+  size_t left = rows;  // rows still unchanged
+  const auto stride = static_cast<size_t>(layout.slots);
+  std::vector<BrdfSample> samples;
+  for (int64_t first = 0; first < sweep.count && left > 0; first += batch) {
+    const int64_t n = std::min(batch, sweep.count - first);
+    generateSamples(sweep, first, n, samples);
+    const std::vector<glm::vec4>& records = kernel.run(samples);
+    for (int64_t k = 0; k < n && left > 0; ++k) {
+      const auto u = static_cast<size_t>(k);
+      // Only the robustness row looks at a configuration where the model is undefined.
+      if (singularityOf(samples[u], model) != Singularity::kNone) continue;
+      for (size_t t = 0; t < rows; ++t)
+        if (unchanged[t] && !reference.sameRow(first + k, t, &records[u * stride])) {
+          unchanged[t] = false;
+          --left;
+        }
+    }
+  }
+  return unchanged;
 }
 
 std::string describeSample(const BrdfSample& s) {

@@ -53,8 +53,11 @@ class BrdfKernel {
 // The reference values a check keeps for later checks of the same sweep and model, or reads back
 // (check/brdf_reference_cache.h); neither where the check has approximations.
 struct ReferenceReuse {
-  BrdfReferenceCache* record_into = nullptr;  // filled by this check
+  BrdfReferenceCache* record_into = nullptr;  // filled by this check, its rows too
   const BrdfReferenceCache* reuse = nullptr;  // a check of another shader on the same sweep
+  // Per term, whether it is reuse's in every configuration (unchangedRows): not compared, its row
+  // is reuse->row(t).
+  std::vector<bool> unchanged;
 };
 
 // Accumulates the comparison over batches of a sweep. The reference evaluation is
@@ -124,6 +127,13 @@ BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfM
 std::vector<Row> checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfModel& model,
                            int64_t batch = 1 << 18,
                            util::Progress& progress = util::silentProgress(), bool strict = false);
+
+// Per term of `kernel`'s layout, whether its inputs and GPU values over the configurations
+// [0, sweep.count) are those `reference` recorded (BrdfReferenceCache::sameRow): a pass of the
+// GPU alone. None where the cache lacks a configuration, its rows or the layout.
+std::vector<bool> unchangedRows(BrdfKernel& kernel, const SweepSpec& sweep,
+                                const ref::BrdfModel& model, const BrdfReferenceCache& reference,
+                                int64_t batch);
 
 // The inputs of one configuration, printed in full ("N = (x, y, z) ..."), for the worst cases.
 std::string describeSample(const BrdfSample& s);

@@ -39,9 +39,9 @@ int slotCount(const std::vector<std::pair<int, int>>& ranges) {
 }  // namespace
 
 int64_t BrdfReferenceCache::bytesFor(const BrdfTermLayout& layout, int64_t configurations) {
-  const auto per =
-      static_cast<int64_t>(static_cast<size_t>(slotCount(keptSlots(layout))) * sizeof(glm::vec4) +
-                           componentsOf(layout) * sizeof(ref::GlslFloat) + layout.terms.size());
+  const auto per = static_cast<int64_t>(
+      static_cast<size_t>(slotCount(keptSlots(layout))) * sizeof(glm::vec4) +
+      componentsOf(layout) * (sizeof(ref::GlslFloat) + sizeof(float)) + layout.terms.size());
   return per * configurations;
 }
 
@@ -55,12 +55,15 @@ BrdfReferenceCache::BrdfReferenceCache(const BrdfTermLayout& layout, IndexRange 
   size_t next_own = 3;  // keptSlots: the three intermediates first
   for (size_t t = 0; t < layout.terms.size(); ++t) {
     own_.push_back(layout.terms[t]->reads_own_values ? next_own++ : 0);
+    const BrdfTerm::Reads& r = layout.terms[t]->reads;
+    reads_.push_back({r.vectors, r.f0, r.light});
     first_value_.push_back(values_per_configuration_);
     values_per_configuration_ += layout.terms[t]->components.size();
   }
   const auto n = static_cast<size_t>(range_.size());
   records_.resize(n * kept_slots_);
   values_.resize(n * values_per_configuration_);
+  gpu_.resize(n * values_per_configuration_);
   compared_.assign(n * terms_.size(), 0);
 }
 
@@ -76,12 +79,14 @@ void BrdfReferenceCache::storeRecord(int64_t i, const glm::vec4* record) {
   }
 }
 
-void BrdfReferenceCache::storeRow(int64_t i, size_t t, bool compared,
+void BrdfReferenceCache::storeRow(int64_t i, size_t t, bool compared, const float* gpu,
                                   const ref::GlslFloat* values) {
   compared_[at(i) * terms_.size() + t] = compared ? 1 : 0;
   if (!compared) return;
-  std::memcpy(&values_[at(i) * values_per_configuration_ + first_value_[t]], values,
-              terms_[t]->components.size() * sizeof(ref::GlslFloat));
+  const size_t at_value = at(i) * values_per_configuration_ + first_value_[t];
+  const size_t n = terms_[t]->components.size();
+  std::memcpy(&values_[at_value], values, n * sizeof(ref::GlslFloat));
+  std::memcpy(&gpu_[at_value], gpu, n * sizeof(float));
 }
 
 bool BrdfReferenceCache::sameInputs(int64_t i, size_t t, const glm::vec4* record) const {
@@ -90,10 +95,22 @@ bool BrdfReferenceCache::sameInputs(int64_t i, size_t t, const glm::vec4* record
   for (size_t r = 0; r < kept_.size(); ++r) {
     const auto [first, end] = kept_[r];
     const auto bytes = static_cast<size_t>(end - first) * sizeof(glm::vec4);
-    // The intermediates always; of the rows' own slots, row t's only.
-    if ((r < 3 || r == own_[t]) && std::memcmp(kept, record + first, bytes) != 0) return false;
+    // The intermediates row t reads (in keptSlots' order); of the rows' own slots, row t's only.
+    const bool read = r < 3 ? reads_[t][r] : r == own_[t];
+    if (read && std::memcmp(kept, record + first, bytes) != 0) return false;
     kept += end - first;
   }
+  return true;
+}
+
+bool BrdfReferenceCache::sameRow(int64_t i, size_t t, const glm::vec4* record) const {
+  if (!sameInputs(i, t, record)) return false;
+  // The same inputs decide the same domain: a row not compared is not compared again.
+  if (!compared(i, t)) return true;
+  const glm::vec4* slots = record + first_slot_[t];
+  const float* kept = &gpu_[at(i) * values_per_configuration_ + first_value_[t]];
+  for (size_t k = 0; k < terms_[t]->components.size(); ++k)
+    if (std::memcmp(&slots[k / 4][k % 4], &kept[k], sizeof(float)) != 0) return false;
   return true;
 }
 

@@ -1,22 +1,28 @@
 // The reference values of one BRDF check, kept for the mutants of the same sweep.
 //
 // A row's reference reads the configuration, the model and, from the GPU's record, the slots of
-// the intermediates (the rows computeSceneVectors, computeF0 and pointLightAttenuation; see
-// termInputs in check/brdf_terms.h) and, for a row that says so (BrdfTerm::reads_own_values), of
-// its own components. Where a mutant's record holds the same bits in those slots as the checked
-// shader's, the row's reference values are the checked shader's, bit for bit, and are read back
-// here instead of recomputed: a mutant of D_GGX recomputes D_GGX's reference only where it
-// changed the inputs, and shadePointLight's (from the configuration alone) never. The statistics
-// are then the ones a full recomputation gives.
+// the intermediates it declares (BrdfTerm::reads, of the rows computeSceneVectors, computeF0 and
+// pointLightAttenuation; see termInputs in check/brdf_terms.h) and, for a row that says so
+// (BrdfTerm::reads_own_values), of its own components. Where a mutant's record holds the same bits
+// in those slots as the checked shader's, the row's reference values are the checked shader's, bit
+// for bit, and are read back here instead of recomputed: a mutant of D_GGX recomputes D_GGX's
+// reference only where it changed the inputs, and shadePointLight's (from the configuration alone)
+// never. The statistics are then the ones a full recomputation gives.
+//
+// It also keeps the GPU's values of each row and the checked shader's finished rows: a mutant's
+// row whose inputs and GPU values are the checked shader's in every configuration has the
+// checked shader's statistics, and is not compared again (sameRow, row).
 #pragma once
 
 #include <glm/vec4.hpp>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "check/brdf_terms.h"
 #include "check/shard.h"
+#include "check/stage.h"
 #include "reference/glsl_float.h"
 
 namespace pbrcheck::check {
@@ -36,13 +42,22 @@ class BrdfReferenceCache {
 
   // Recording, by the checked shader's run (each configuration by one thread).
   void storeRecord(int64_t i, const glm::vec4* record);
-  void storeRow(int64_t i, size_t t, bool compared, const ref::GlslFloat* values);
+  void storeRow(int64_t i, size_t t, bool compared, const float* gpu, const ref::GlslFloat* values);
+  // The checked shader's finished rows, one per term in the layout's order.
+  void storeRows(std::vector<Row> rows) { rows_ = std::move(rows); }
 
   // Reading: whether row t of configuration i reads the same bits in `record` as recorded, and
   // then whether it was compared (inside its domain) and its values.
   bool sameInputs(int64_t i, size_t t, const glm::vec4* record) const;
   bool compared(int64_t i, size_t t) const;
   const ref::GlslFloat* values(int64_t i, size_t t) const;
+  // Whether row t of configuration i is the checked shader's: the same inputs and, where it was
+  // compared, the same GPU values, bit for bit. A row that is so in every configuration of a
+  // check has the statistics of row(t).
+  bool sameRow(int64_t i, size_t t, const glm::vec4* record) const;
+  bool holdsRows() const { return rows_.size() >= terms_.size(); }
+  const Row& row(size_t t) const { return rows_.at(t); }
+  IndexRange range() const { return range_; }
 
  private:
   size_t at(int64_t i) const { return static_cast<size_t>(i - range_.begin); }
@@ -54,12 +69,15 @@ class BrdfReferenceCache {
   // row that reads them; `own_` is each row's index into `kept_` (0: none, only intermediates).
   std::vector<std::pair<int, int>> kept_;
   std::vector<size_t> own_;
+  std::vector<std::array<bool, 3>> reads_;  // per row, BrdfTerm::reads in keptSlots' order
   size_t kept_slots_ = 0;
   std::vector<size_t> first_value_;  // per row, its first value in a configuration
   size_t values_per_configuration_ = 0;
   std::vector<glm::vec4> records_;  // the kept slots of each configuration
   std::vector<ref::GlslFloat> values_;
+  std::vector<float> gpu_;  // the GPU's values, laid out as values_
   std::vector<uint8_t> compared_;
+  std::vector<Row> rows_;
 };
 
 }  // namespace pbrcheck::check

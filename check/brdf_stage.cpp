@@ -45,6 +45,10 @@ MutantOutcome runMutant(const BrdfUnderTest& base, const Mutant& mutant, const S
   // Smaller batches than the stage's own check: a mutant's buffers are allocated afresh for each
   // of them, and the statistics merge in whole chunks, the same for any batch of whole chunks.
   options.batch = 8 * kBrdfChunk;
+  // The rows the mutant leaves as they were in every configuration are the checked shader's
+  // (found by a pass of the GPU alone): only the others are compared.
+  if (reference && approximations.empty())
+    options.reference.unchanged = unchangedRows(*kernel, sweep, model, *reference, options.batch);
   // A mapping's approximations are measured from the full statistics (the p99, the worst values).
   options.outcome_only = approximations.empty();
   const BrdfCheck check = checkBrdf(*kernel, sweep, model, options, util::silentProgress());

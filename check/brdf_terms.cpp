@@ -50,15 +50,18 @@ std::vector<BrdfTerm> makeTerms() {
                  store3(r + 4, sv.H);
                  store3(r + 7, sv.R);
                }});
+  t.back().reads = {false, false, false};  // the configuration alone
   t.push_back({"computeF0", kRgb, function("vec3 computeF0(MatProps mat)"), false, false,
                "o[0].xyz = t.f0;", [](const BrdfTermInputs& in, const float*, G* r) {
                  store3(r, ref::computeF0(in.mat, *in.model));
                }});
+  t.back().reads = {false, false, false};  // the configuration alone
   t.push_back({"computeDiffuseColor", kRgb, function("vec3 computeDiffuseColor(MatProps mat)"),
                false, false, "o[0].xyz = computeDiffuseColor(t.mat);",
                [](const BrdfTermInputs& in, const float*, G* r) {
                  store3(r, ref::computeDiffuseColor(in.mat));
                }});
+  t.back().reads = {false, false, false};  // the configuration alone
   t.push_back({"D_GGX",
                {"D"},
                function("float D_GGX(float NoH, float roughness)"),
@@ -68,6 +71,7 @@ std::vector<BrdfTerm> makeTerms() {
                [](const BrdfTermInputs& in, const float*, G* r) {
                  r[0] = ref::D_GGX(in.gpu.sv.NoH, in.mat.roughness, *in.model);
                }});
+  t.back().reads = {true, false, false};
   t.push_back({"G_Smith",
                {"G"},
                function("float G_Smith(float NoV, float NoL, float roughness)"),
@@ -77,6 +81,7 @@ std::vector<BrdfTerm> makeTerms() {
                [](const BrdfTermInputs& in, const float*, G* r) {
                  r[0] = ref::G_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
                }});
+  t.back().reads = {true, false, false};
   // The visibility V = G / (4 NoL NoV) (Filament's V_SmithGGXCorrelated, Unreal's Vis_*): a row
   // only where the shader under test defines it; the reference is the cancelled form, finite at
   // NoV = 0 (reference/smith.h).
@@ -89,11 +94,13 @@ std::vector<BrdfTerm> makeTerms() {
                [](const BrdfTermInputs& in, const float*, G* r) {
                  r[0] = ref::V_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
                }});
+  t.back().reads = {true, false, false};
   t.push_back({"F_Schlick", kRgb, function("vec3 F_Schlick(float LoH, vec3 f0)"), false, false,
                "o[0].xyz = F_Schlick(t.sv.LoH, t.f0);",
                [](const BrdfTermInputs& in, const float*, G* r) {
                  store3(r, ref::F_Model(in.gpu.sv.LoH, in.gpu.f0, *in.model));
                }});
+  t.back().reads = {true, true, false};
   // Schlick with a grazing reflectance f90, where f90 is Filament's saturate(dot(f0, 50 * 0.33))
   // (Lagarde & de Rousiers 2014, "Moving Frostbite to PBR", p. 15): a row only where the shader
   // under test defines the overload.
@@ -111,6 +118,7 @@ std::vector<BrdfTerm> makeTerms() {
                      ref::clamp(ref::dot(in.gpu.f0, ref::splat(G(50.0) * G(0.33))), G(0.0), G(1.0));
                }});
   t.back().reads_own_values = true;  // its f90, the GPU's, is the Schlick term's input
+  t.back().reads = {true, true, false};
   // The BRDF terms are compared on their domain, NoL > 0: below the horizon a shader may return
   // anything for f (Filament's D V F form does not vanish there), since only f NoL = 0 is seen,
   // and that the radiance row checks.
@@ -119,11 +127,13 @@ std::vector<BrdfTerm> makeTerms() {
                [](const BrdfTermInputs& in, const float*, G* r) {
                  store3(r, ref::specularBRDF(in.gpu.sv, in.mat, *in.model));
                }});
+  t.back().reads = {true, false, false};
   t.push_back({"diffuseBRDF", kRgb, function("vec3 diffuseBRDF(SceneVectors sv, MatProps mat)"),
                false, true, "o[0].xyz = diffuseBRDF(t.sv, t.mat);",
                [](const BrdfTermInputs& in, const float*, G* r) {
                  store3(r, ref::diffuseBRDF(in.gpu.sv, in.mat, *in.model));
                }});
+  t.back().reads = {true, false, false};  // its domain; Burley's lobe
   t.push_back({"pointLightAttenuation",
                {"distance", "attenuation", "light_in.r", "light_in.g", "light_in.b"},
                function("float pointLightAttenuation(float distance, float range)"),
@@ -136,6 +146,7 @@ std::vector<BrdfTerm> makeTerms() {
                  r[1] = ref::pointLightAttenuation(in.gpu.distance, in.light.range, *in.model);
                  store3(r + 2, in.light.color * (in.light.intensity * in.gpu.attenuation));
                }});
+  t.back().reads = {false, false, true};  // its own distance and attenuation
   // computeDirect on the GPU's own scene vectors and incident light: well-conditioned even where
   // the end-to-end radiance is not (a light within float error of the horizon).
   t.push_back({"computeDirect", kRgb,
@@ -144,6 +155,7 @@ std::vector<BrdfTerm> makeTerms() {
                [](const BrdfTermInputs& in, const float*, G* r) {
                  store3(r, ref::computeDirect(in.gpu.sv, in.mat, in.gpu.light_in, *in.model));
                }});
+  t.back().reads = {true, false, true};
   // End to end, from the raw sample.
   t.push_back(
       {"shadePointLight", kRgb,
@@ -152,6 +164,7 @@ std::vector<BrdfTerm> makeTerms() {
        [](const BrdfTermInputs& in, const float*, G* r) {
          store3(r, ref::shadePointLight(in.P, in.N, in.V, in.mat, in.light, *in.model));
        }});
+  t.back().reads = {false, false, false};  // the configuration alone
   return t;
 }
 

@@ -59,6 +59,12 @@ struct BrdfTerm {
   // Whether `reference` reads `gpu`: otherwise its values depend on the inputs alone, which lets a
   // mutant that changes only this row's values reuse them (check/brdf_reference_cache.h).
   bool reads_own_values = false;
+  // The GPU's intermediates (BrdfTermInputs::gpu: the rows computeSceneVectors, computeF0 and
+  // pointLightAttenuation) that `reference`, or the row's domain, reads. All three unless a row
+  // declares less: a mutant that changes only the others then reuses the row's reference values.
+  struct Reads {
+    bool vectors = true, f0 = true, light = true;
+  } reads;
 
   int slots() const { return static_cast<int>((components.size() + 3) / 4); }
 };

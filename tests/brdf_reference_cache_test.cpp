@@ -3,9 +3,12 @@
 // that does not declare BrdfTerm::reads_own_values computes the same reference whatever the GPU's
 // values of the row are, and a mutant's statistics with the cache are those of a full
 // recomputation, row by row, for every shipped mutant; so is its outcome as the stage computes it
-// (the cache, and only the statistics an outcome reads).
+// (the cache, the checked shader's rows where the mutant left a row as it was, and only the
+// statistics an outcome reads). Nor does a row's reference read an intermediate it does not
+// declare (BrdfTerm::reads).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 
 #include "check/brdf_check.h"
@@ -40,7 +43,9 @@ void storeRow(const BrdfTermLayout& layout, const BrdfTermInputs& in, int t, glm
 std::vector<glm::vec4> recordOf(const BrdfSample& s, const BrdfTermLayout& layout,
                                 const ref::BrdfModel& model) {
   std::vector<glm::vec4> record(static_cast<size_t>(layout.slots), glm::vec4(0.0f));
-  for (const char* name : {"computeSceneVectors", "computeF0", "pointLightAttenuation"})
+  // pointLightAttenuation twice: its light_in reads its own attenuation.
+  for (const char* name :
+       {"computeSceneVectors", "computeF0", "pointLightAttenuation", "pointLightAttenuation"})
     storeRow(layout, termInputs(s, record.data(), layout, model), layout.index(name),
              record.data());
   return record;
@@ -75,6 +80,59 @@ TEST(BrdfReferenceCache, ARowThatDoesNotReadItsOwnValuesIgnoresThem) {
                                << " reads its own GPU values: declare reads_own_values";
   }
   EXPECT_GE(layout.index("F_Schlick(f90)"), 0) << "the shipped shader defines the f90 overload";
+}
+
+// A row's reference is the same, bit for bit, whatever the GPU's values of an intermediate it does
+// not declare (BrdfTerm::reads), and each declaration is needed: the intermediate changes it
+// somewhere. A row compared on the BRDF's domain (NoL > 0, the GPU's) reads the scene vectors.
+TEST(BrdfReferenceCache, ARowIgnoresTheIntermediatesItDoesNotDeclare) {
+  const BrdfTermLayout layout = shippedLayout();
+  const ref::BrdfModel model;
+  const auto samples = generateSamples(defaultSweep(), 0, 512);
+  const char* intermediates[] = {"computeSceneVectors", "computeF0", "pointLightAttenuation"};
+  auto declares = [](const BrdfTerm& term, int x) {
+    return x == 0 ? term.reads.vectors : x == 1 ? term.reads.f0 : term.reads.light;
+  };
+  std::vector<std::array<int, 3>> differs(layout.terms.size(), {0, 0, 0});
+  for (const auto& s : samples) {
+    if (singularityOf(s, model) != Singularity::kNone) continue;
+    const auto record = recordOf(s, layout, model);
+    const BrdfTermInputs in = termInputs(s, record.data(), layout, model);
+    for (int x = 0; x < 3; ++x) {
+      // The intermediate's slots scaled and shifted, as a mutant of its function would.
+      auto other = record;
+      const auto t = static_cast<size_t>(layout.index(intermediates[x]));
+      for (int slot = 0; slot < layout.terms[t]->slots(); ++slot)
+        other[static_cast<size_t>(layout.first_slot[t] + slot)] *= 0.75f;
+      const BrdfTermInputs changed = termInputs(s, other.data(), layout, model);
+      for (size_t r = 0; r < layout.terms.size(); ++r) {
+        const size_t n = layout.terms[r]->components.size();
+        float gpu[16];
+        for (size_t k = 0; k < n; ++k)
+          gpu[k] = record[static_cast<size_t>(layout.first_slot[r]) + k / 4][k % 4];
+        G a[16], b[16];
+        layout.terms[r]->reference(in, gpu, a);
+        layout.terms[r]->reference(changed, gpu, b);
+        if (!sameBits(a, b, n)) ++differs[r][static_cast<size_t>(x)];
+      }
+    }
+  }
+  for (size_t r = 0; r < layout.terms.size(); ++r) {
+    const BrdfTerm& term = *layout.terms[r];
+    if (term.brdf_domain) {
+      EXPECT_TRUE(term.reads.vectors) << term.name;
+    }
+    for (int x = 0; x < 3; ++x) {
+      const int n = differs[r][static_cast<size_t>(x)];
+      // The domain alone may be why a row reads the scene vectors (Lambert's diffuseBRDF).
+      if (declares(term, x) && !(x == 0 && term.brdf_domain)) {
+        EXPECT_GT(n, 0) << term.name << " declares that it reads " << intermediates[x];
+      } else if (!declares(term, x)) {
+        EXPECT_EQ(n, 0) << term.name << " reads " << intermediates[x]
+                        << ": declare it in BrdfTerm::reads";
+      }
+    }
+  }
 }
 
 class BrdfReferenceReuse : public test::GpuSuite {};

@@ -203,7 +203,7 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
                   "Benchmarks to run (a regular expression, Google Benchmark's filter), e.g. "
                   "'Frame/(none|all)/r0.50/'; all by default (--list)");
   sub->add_flag("--quick", o.quick,
-                "A short run (about 30 s on llvmpipe): every map case at roughness 0.5 and "
+                "A short run (about 20 s on llvmpipe): every map case at roughness 0.5 and "
                 "640x360, and every map at each resolution (the filter " +
                     std::string(kQuickFilter) + ")");
   sub->add_option("--repetitions", o.repetitions,

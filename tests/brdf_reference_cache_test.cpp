@@ -8,6 +8,7 @@
 // declare (BrdfTerm::reads).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -152,10 +153,15 @@ TEST_F(BrdfReferenceReuse, EveryMutantHasTheStatisticsOfAFullRecomputation) {
     EXPECT_EQ(reports::toJson(checked.rows[r]), reports::toJson(plain.rows[r]));
 
   int reused_rows_differ = 0;
+  int64_t unchanged_rows = 0;
   for (const auto& m : loadMutants(shippedMutantsFile()).mutants) {
     BrdfKernel kernel(applyMutant(shippedBrdf(), m));
     BrdfCheckOptions reusing;
     reusing.reference.reuse = &cache;
+    // The rows left as they were are taken whole from the checked shader's.
+    reusing.reference.unchanged = unchangedRows(kernel, sweep, model, cache, kBrdfChunk);
+    unchanged_rows +=
+        std::count(reusing.reference.unchanged.begin(), reusing.reference.unchanged.end(), true);
     const BrdfCheck fast = checkBrdf(kernel, sweep, model, reusing, util::silentProgress());
     const BrdfCheck full =
         checkBrdf(kernel, sweep, model, BrdfCheckOptions{}, util::silentProgress());
@@ -176,6 +182,8 @@ TEST_F(BrdfReferenceReuse, EveryMutantHasTheStatisticsOfAFullRecomputation) {
   }
   // The mutants change rows (so the cache is read for configurations whose inputs did change).
   EXPECT_GT(reused_rows_differ, 36);
+  // Most mutants leave most rows as they were (a mutant of D_GGX, every row but four).
+  EXPECT_GT(unchanged_rows, 36 * 4);
 }
 
 }  // namespace

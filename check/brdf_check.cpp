@@ -156,6 +156,15 @@ void compareSample(int64_t i, const BrdfSample& s, const glm::vec4* record,
                   acc);
 }
 
+// The sweep's samples [first, first + n): the cache's where it keeps them (a pure function of the
+// sweep and the index, so the same values), generated otherwise, and kept where it records.
+void samplesOf(const SweepSpec& sweep, int64_t first, int64_t n, const ReferenceReuse& cache,
+               std::vector<BrdfSample>& out) {
+  if (cache.reuse && cache.reuse->samples(first, n, out)) return;
+  generateSamples(sweep, first, n, out);
+  if (cache.record_into) cache.record_into->storeSamples(first, out);
+}
+
 std::string fmt(double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.9g", x);
@@ -296,7 +305,8 @@ BrdfCheck checkBrdf(BrdfKernel& kernel, const SweepSpec& sweep, const ref::BrdfM
   std::vector<BrdfSample> samples;
   for (int64_t first = range.begin; first < range.end; first += options.batch) {
     const int64_t n = std::min(options.batch, range.end - first);
-    generateSamples(sweep, first, n, samples);
+    samplesOf(sweep, first, n,
+              options.approximations.empty() ? options.reference : ReferenceReuse{}, samples);
     comparer.add(first, samples, kernel.run(samples));
     progress.advance(n);
   }
@@ -357,7 +367,7 @@ std::vector<bool> unchangedRows(BrdfKernel& kernel, const SweepSpec& sweep,
   std::vector<BrdfSample> samples;
   for (int64_t first = 0; first < sweep.count && left > 0; first += batch) {
     const int64_t n = std::min(batch, sweep.count - first);
-    generateSamples(sweep, first, n, samples);
+    samplesOf(sweep, first, n, {nullptr, &reference, {}}, samples);
     const std::vector<glm::vec4>& records = kernel.run(samples);
     for (int64_t k = 0; k < n && left > 0; ++k) {
       const auto u = static_cast<size_t>(k);

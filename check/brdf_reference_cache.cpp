@@ -1,5 +1,6 @@
 #include "check/brdf_reference_cache.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace pbrcheck::check {
@@ -39,9 +40,10 @@ int slotCount(const std::vector<std::pair<int, int>>& ranges) {
 }  // namespace
 
 int64_t BrdfReferenceCache::bytesFor(const BrdfTermLayout& layout, int64_t configurations) {
-  const auto per = static_cast<int64_t>(
-      static_cast<size_t>(slotCount(keptSlots(layout))) * sizeof(glm::vec4) +
-      componentsOf(layout) * (sizeof(ref::GlslFloat) + sizeof(float)) + layout.terms.size());
+  const auto per =
+      static_cast<int64_t>(static_cast<size_t>(slotCount(keptSlots(layout))) * sizeof(glm::vec4) +
+                           componentsOf(layout) * (sizeof(ref::GlslFloat) + sizeof(float)) +
+                           layout.terms.size() + sizeof(BrdfSample));
   return per * configurations;
 }
 
@@ -64,6 +66,8 @@ BrdfReferenceCache::BrdfReferenceCache(const BrdfTermLayout& layout, IndexRange 
   records_.resize(n * kept_slots_);
   values_.resize(n * values_per_configuration_);
   gpu_.resize(n * values_per_configuration_);
+  samples_.resize(n);
+  samples_end_ = range_.begin;
   compared_.assign(n * terms_.size(), 0);
 }
 
@@ -111,6 +115,21 @@ bool BrdfReferenceCache::sameRow(int64_t i, size_t t, const glm::vec4* record) c
   const float* kept = &gpu_[at(i) * values_per_configuration_ + first_value_[t]];
   for (size_t k = 0; k < terms_[t]->components.size(); ++k)
     if (std::memcmp(&slots[k / 4][k % 4], &kept[k], sizeof(float)) != 0) return false;
+  return true;
+}
+
+void BrdfReferenceCache::storeSamples(int64_t first, const std::vector<BrdfSample>& samples) {
+  const auto n = static_cast<int64_t>(samples.size());
+  if (first < range_.begin || first + n > range_.end) return;
+  std::copy(samples.begin(), samples.end(), samples_.begin() + static_cast<ptrdiff_t>(at(first)));
+  // Batches arrive in order: what is stored is one prefix of the range.
+  if (first == samples_end_) samples_end_ = first + n;
+}
+
+bool BrdfReferenceCache::samples(int64_t first, int64_t count, std::vector<BrdfSample>& out) const {
+  if (first < range_.begin || first + count > samples_end_) return false;
+  const auto from = samples_.begin() + static_cast<ptrdiff_t>(at(first));
+  out.assign(from, from + static_cast<ptrdiff_t>(count));
   return true;
 }
 

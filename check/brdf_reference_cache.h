@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "check/brdf_sample.h"
 #include "check/brdf_terms.h"
 #include "check/shard.h"
 #include "check/stage.h"
@@ -43,6 +44,9 @@ class BrdfReferenceCache {
   // Recording, by the checked shader's run (each configuration by one thread).
   void storeRecord(int64_t i, const glm::vec4* record);
   void storeRow(int64_t i, size_t t, bool compared, const float* gpu, const ref::GlslFloat* values);
+  // The sweep's samples, a batch at a time (a pure function of the sweep and the index, kept so
+  // that each mutant does not generate them again).
+  void storeSamples(int64_t first, const std::vector<BrdfSample>& samples);
   // The checked shader's finished rows, one per term in the layout's order.
   void storeRows(std::vector<Row> rows) { rows_ = std::move(rows); }
 
@@ -55,6 +59,8 @@ class BrdfReferenceCache {
   // compared, the same GPU values, bit for bit. A row that is so in every configuration of a
   // check has the statistics of row(t).
   bool sameRow(int64_t i, size_t t, const glm::vec4* record) const;
+  // Samples [first, first + count) into `out`; false (and `out` untouched) unless all were stored.
+  bool samples(int64_t first, int64_t count, std::vector<BrdfSample>& out) const;
   bool holdsRows() const { return rows_.size() >= terms_.size(); }
   const Row& row(size_t t) const { return rows_.at(t); }
   IndexRange range() const { return range_; }
@@ -77,6 +83,8 @@ class BrdfReferenceCache {
   std::vector<ref::GlslFloat> values_;
   std::vector<float> gpu_;  // the GPU's values, laid out as values_
   std::vector<uint8_t> compared_;
+  std::vector<BrdfSample> samples_;
+  int64_t samples_end_ = 0;  // samples [range_.begin, samples_end_) are stored
   std::vector<Row> rows_;
 };
 

@@ -17,7 +17,7 @@
 namespace pbrcheck::ibl {
 namespace {
 
-constexpr GLuint kEnvBinding = 4, kSequenceBinding = 5, kTableBinding = 6;
+constexpr GLuint kEnvBinding = 4, kSequenceBinding = 5;
 
 bool isPowerOfTwo(int x) { return x > 0 && (x & (x - 1)) == 0; }
 
@@ -272,9 +272,10 @@ BakeResult Baker::bake(const Image& equirect, util::Progress& progress) {
     r.table_count[static_cast<size_t>(level)] =
         static_cast<int>(r.tables.size()) - r.table_first[static_cast<size_t>(level)];
   }
-  if (r.tables.empty()) r.tables.push_back(glm::vec4(0.0f));  // a buffer may not be empty
-  tables_ = gpu::StorageBuffer::from(std::span<const glm::vec4>(r.tables));
-  tables_.bindBase(kTableBinding);
+  // The compacted tables replace the raw ones in the scratch texels: the kernel reads them
+  // through the texture buffer, whose fetches llvmpipe runs faster than storage-buffer loads.
+  glNamedBufferSubData(env_.id(), L.table_scratch * sizeof(glm::vec4),
+                       r.tables.size() * sizeof(glm::vec4), r.tables.data());
   clock.mark("prefilter-tables");
 
   const gpu::Program& prefilter = programs_.at("prefilter");
@@ -283,7 +284,8 @@ BakeResult Baker::bake(const Image& equirect, util::Progress& progress) {
   fillBorders(L.prefiltered, 0);
   for (int level = 1; level < params_.levels; ++level) {
     setUniform(prefilter, "u_level", level);
-    setUniform(prefilter, "u_first", r.table_first[static_cast<size_t>(level)]);
+    setUniform(prefilter, "u_first",
+               static_cast<int>(L.table_scratch) + r.table_first[static_cast<size_t>(level)]);
     setUniform(prefilter, "u_count", r.table_count[static_cast<size_t>(level)]);
     const int n = L.prefiltered.levelSize(level);
     dispatch(prefilter, n, n, 6, 8, 8);

@@ -57,7 +57,7 @@ struct BakeLayout {
                                       // and solid angles (w), face by face, row by row
   ref::PyramidLayout source, prefiltered, irradiance;
   ref::Table2DLayout dfg;
-  int64_t table_scratch = 0;  // the prefilter tables as the table kernel writes them
+  int64_t table_scratch = 0;  // the prefilter tables as the table kernel writes them, then compacted
   int64_t total = 0;
 };
 
@@ -102,7 +102,7 @@ class Baker {
  private:
   BakeParams params_;
   std::map<std::string, gpu::Program> programs_;
-  gpu::StorageBuffer env_, sequence_, tables_;
+  gpu::StorageBuffer env_, sequence_;
   gpu::TextureBufferView env_view_;
   std::string watchdog_name_;  // the bake kernels, or the stand-ins for them
   int64_t env_texels_ = 0;

@@ -11,15 +11,6 @@
 #include "ibl/cubemap.glsl"
 #include "ibl/sampling.glsl"
 
-#ifndef PBR_PREFILTER_TABLE_BINDING
-#define PBR_PREFILTER_TABLE_BINDING 6
-#endif
-
-// The sample tables of every level, one after the other.
-layout(std430, binding = PBR_PREFILTER_TABLE_BINDING) readonly buffer PrefilterTable {
-  vec4 prefilterTable[];
-};
-
 // One entry of a level's sample table: tangent-space L (xyz) and its source lod (w), for the
 // level's roughness; built by prefilterSample and compacted to NoL > 0.
 vec4 prefilterSample(vec4 xi, float roughness, float sampleCount, float sourceSize, float fisK) {
@@ -34,7 +25,8 @@ vec4 prefilterSample(vec4 xi, float roughness, float sampleCount, float sourceSi
   return vec4(L, lod);
 }
 
-// The prefiltered radiance towards N: sum of L(l) NoL / sum of NoL over the table's samples.
+// The prefiltered radiance towards N: sum of L(l) NoL / sum of NoL over the table's samples, the
+// table's `count` entries from texel `first` of envTexels on.
 vec3 prefilterRadiance(CubePyramid source, vec3 N, int first, int count) {
   vec3 T;
   vec3 B;
@@ -42,7 +34,7 @@ vec3 prefilterRadiance(CubePyramid source, vec3 N, int first, int count) {
   vec3 sum = vec3(0.0);
   float weight = 0.0;
   for (int k = first; k < first + count; ++k) {
-    vec4 s = prefilterTable[k];
+    vec4 s = envTexel(k);
     vec3 L = T * s.x + B * s.y + N * s.z;
     float NoL = s.z;
     sum += pyramidTrilinear(source, L, s.w) * NoL;

@@ -8,7 +8,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 uniform CubePyramid u_source;
 uniform CubePyramid u_dst;
 uniform int u_level;
-uniform int u_first;  // the level's samples in prefilterTable
+uniform int u_first;  // the level's samples: texels u_first .. u_first + u_count - 1 of envTexels
 uniform int u_count;
 
 void main() {

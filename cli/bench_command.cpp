@@ -106,6 +106,10 @@ class ProgressReporter : public benchmark::BenchmarkReporter {
 
 // --quick: the cost of each map at one roughness and resolution, and of every map against pixels.
 constexpr const char* kQuickFilter = "Frame/[a-z]+/r0\\.50/640x360|Frame/all/r0\\.50/";
+// and repetitions of half the default length: on llvmpipe the 6 repetitions' spread, not the
+// frames averaged in each, sets the median's interval (7.6% wide at 0.05 s, 4.8-7.4% at 0.1 s,
+// median over the cases; bench --quick 14.5 s against 20.2 s).
+constexpr double kQuickMinTime = 0.05;
 
 // A baseline of frames baked at another size times other frames: refused before the run, naming
 // both settings (the resolution is part of each benchmark's name, so it is never compared across).
@@ -203,14 +207,15 @@ void addBenchCommand(CLI::App& app, BenchOptions& o) {
                   "Benchmarks to run (a regular expression, Google Benchmark's filter), e.g. "
                   "'Frame/(none|all)/r0.50/'; all by default (--list)");
   sub->add_flag("--quick", o.quick,
-                "A short run (about 20 s on llvmpipe): every map case at roughness 0.5 and "
+                "A short run (about 14 s on llvmpipe): every map case at roughness 0.5 and "
                 "640x360, and every map at each resolution (the filter " +
-                    std::string(kQuickFilter) + ")");
+                    std::string(kQuickFilter) + "), repetitions of 0.05 s");
   sub->add_option("--repetitions", o.repetitions,
                   "Repetitions of each benchmark (the samples of the baseline comparison)")
       ->check(CLI::Range(1, 1000));
   sub->add_option("--min-time", o.min_time,
-                  "Minimum time of each repetition in seconds (Google Benchmark's min_time)")
+                  "Minimum time of each repetition in seconds (Google Benchmark's min_time; "
+                  "default 0.1, 0.05 for --quick)")
       ->check(CLI::Range(0.0, 60.0));
   sub->add_option("--out", o.out, "Write the run as Google Benchmark JSON (every repetition)");
   sub->add_option("--baseline", o.baseline,
@@ -297,7 +302,8 @@ int runBench(const BenchOptions& given) {
     args.push_back("--benchmark_list_tests=true");
   } else {
     args.push_back("--benchmark_repetitions=" + std::to_string(o.repetitions));
-    args.push_back("--benchmark_min_time=" + std::to_string(o.min_time));
+    args.push_back("--benchmark_min_time=" +
+                   std::to_string(o.min_time.value_or(o.quick ? kQuickMinTime : 0.1)));
     args.push_back("--benchmark_display_aggregates_only=true");
     // Repetitions of different benchmarks in random order, so that the machine's drift over the
     // run does not bias one benchmark against another.

@@ -112,7 +112,7 @@ struct BenchOptions {
   std::string filter;
   bool quick = false;   // --quick: the map cases at r0.50 640x360 and every map at each resolution
   int repetitions = 6;  // the fewest with a 95% interval of the median
-  double min_time = 0.1;
+  std::optional<double> min_time;  // seconds per repetition: 0.1, or 0.05 for --quick
   std::string out, baseline;
   double alpha = 0.05;
   std::optional<double> min_change;  // 0.05 against a baseline, 0.02 for --ab

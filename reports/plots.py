@@ -15,10 +15,13 @@ PLOTS.json is {"plots": [PLOT, ...]}; each PLOT has "file" (an .svg under OUT_DI
            optional "annotate" (print each cell's value), "diverging" (centre the colours on 0)
 Null values are left out of lines and shown as empty cells. The files are written as SVG with
 matplotlib's SVG backend (no display needed), with a fixed hash salt and no date, so that the
-same list gives the same files. Exit code 2 on a malformed list.
+same list gives the same files. The plots are drawn by as many forked workers as there are cores
+(each figure is independent, so the files are the same). Exit code 2 on a malformed list.
 """
+import concurrent.futures
 import json
 import math
+import multiprocessing
 import os
 import sys
 
@@ -154,8 +157,16 @@ def main(argv):
     try:
         with open(argv[1], encoding="utf-8") as f:
             spec = json.load(f)
-        for p in spec["plots"]:
-            draw(p, argv[2])
+        plots = spec["plots"]
+        workers = min(len(plots), os.cpu_count() or 1)
+        if workers <= 1:
+            for p in plots:
+                draw(p, argv[2])
+        else:  # forked after matplotlib's import, which is a third of the time
+            with concurrent.futures.ProcessPoolExecutor(
+                    workers, mp_context=multiprocessing.get_context("fork")) as pool:
+                for done in [pool.submit(draw, p, argv[2]) for p in plots]:
+                    done.result()  # the first failure, re-raised here
     except (OSError, ValueError, KeyError, TypeError) as e:
         print(f"{argv[1]}: cannot draw the plots: {e}", file=sys.stderr)
         return 2

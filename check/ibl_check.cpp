@@ -11,6 +11,7 @@
 #include "gpu/gl_faults.h"
 #include "gpu/shader_library.h"
 #include "gpu/watchdog.h"
+#include "ibl/bake_output.h"
 #include "reference/bake.h"
 #include "reference/irradiance.h"
 #include "reference/prefilter.h"
@@ -365,6 +366,22 @@ BakeComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model
   out.rows.push_back(irradianceRow(c));
   out.rows.push_back(dfgRow(c, out));
   return out;
+}
+
+}  // namespace pbrcheck::check
+
+namespace pbrcheck::check {
+
+std::string bakeKey(const ibl::BakeParams& params, const gpu::IncludeOptions& overrides,
+                    const Image& environment) {
+  std::string key = ibl::bakeParamsJson(params).dump();
+  for (const auto& [name, source] : ibl::bakeKernelSources(params, overrides))
+    key.append("\n").append(name).append("\n").append(source.text);
+  for (int extent : {environment.width, environment.height, environment.channels})
+    key.append("\n").append(std::to_string(extent));
+  key.append(reinterpret_cast<const char*>(environment.pixels.data()),
+             environment.pixels.size() * sizeof(float));
+  return key;
 }
 
 }  // namespace pbrcheck::check

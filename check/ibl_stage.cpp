@@ -254,7 +254,14 @@ MutantOutcome runIblMutant(const Mutant& m, const Image& environment, const ibl:
   try {
     ibl::Baker baker(params, overrides);
     IblLookupKernel kernel(overrides);
-    const ibl::BakeResult bake = baker.bake(environment);
+    // A mutant of the lookups alone bakes what the checked kernels baked: their bake is taken.
+    const bool same_bake = cache.bake && cache.bake_key == bakeKey(params, overrides, environment);
+    std::optional<ibl::BakeResult> own;
+    if (same_bake)
+      baker.adopt(*cache.bake);
+    else
+      own = baker.bake(environment);
+    const ibl::BakeResult& bake = same_bake ? *cache.bake : *own;
     return mutantOutcome(m, equivalenceRows(bake, baker, kernel, samples, &cache, model, ""));
   } catch (const gpu::ShaderError& e) {
     return uncompiledMutant(m, e.what());
@@ -275,7 +282,7 @@ void addIblChecks(StageResult& r, const IblStageOptions& o, const ref::BrdfModel
     const util::Stopwatch env_clock;
     progress.relabel("IBL equivalence: " + spec);
     ibl::Baker baker(o.equivalence_bake);
-    const ibl::BakeResult bake = baker.bake(images(spec));
+    ibl::BakeResult bake = baker.bake(images(spec));
     BakeComparison dfg;
     auto rows = equivalenceRows(bake, baker, lookups, samples, e == 0 ? &cache : nullptr, model,
                                 spec, &dfg);
@@ -285,6 +292,10 @@ void addIblChecks(StageResult& r, const IblStageOptions& o, const ref::BrdfModel
     r.timing.phases.push_back(
         {"equivalence " + spec + " (bake " + format("%.0f", bake.total_ms) + " ms on the GPU)",
          env_clock.seconds()});
+    if (e == 0) {  // for the mutants of the lookups alone
+      cache.bake_key = bakeKey(o.equivalence_bake, {}, images(spec));
+      cache.bake = std::move(bake);
+    }
     progress.advance();
   }
   progress.finish();

@@ -6,6 +6,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "gpu/gl_faults.h"
 #include "gpu/shader_library.h"
@@ -150,15 +151,37 @@ Baker::Baker(const BakeParams& params, const gpu::IncludeOptions& overrides) : p
   if (watchdog_name_.empty()) watchdog_name_ = "the IBL bake kernels (ibl/bake/)";
   if (const std::string problem = params.validate(); !problem.empty())
     throw InputError("bake parameters: " + problem);
+  for (const auto& [name, source] : bakeKernelSources(params, overrides))
+    programs_[name] = gpu::Program::compute(source);
+}
+
+std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
+    const BakeParams& params, const gpu::IncludeOptions& overrides) {
+  std::vector<std::pair<std::string, gpu::ShaderSource>> kernels;
   for (const char* name : {"equirect_to_cube", "downsample", "cube_borders", "prefilter_table",
                            "prefilter", "irradiance", "dfg"}) {
     gpu::IncludeOptions options = overrides;
     if (std::string(name) == "dfg" &&
         params.dfg_geometry == ref::DfgGeometry::kSmithGgxHeightCorrelated)
       options.defines.push_back("DFG_GEOMETRY 1");
-    programs_[name] = gpu::Program::compute(
-        gpu::loadProjectShader(std::string("ibl/bake/") + name + ".comp", options));
+    kernels.emplace_back(
+        name, gpu::loadProjectShader(std::string("ibl/bake/") + name + ".comp", options));
   }
+  return kernels;
+}
+
+void Baker::adopt(const BakeResult& result) {
+  const int64_t total = result.layout.total;
+  if (static_cast<int64_t>(result.env.size()) != total)
+    throw std::logic_error("Baker::adopt: the result holds " + std::to_string(result.env.size()) +
+                           " texels, its layout " + std::to_string(total));
+  if (env_texels_ != total) {
+    env_ = gpu::StorageBuffer(static_cast<size_t>(total) * sizeof(glm::vec4));
+    env_view_ = gpu::TextureBufferView(env_, GL_RGBA32F);
+    env_texels_ = total;
+  }
+  env_.upload(result.env.data(), result.env.size() * sizeof(glm::vec4));
+  bindEnvironment();
 }
 
 BakeResult Baker::bake(const Image& equirect, util::Progress& progress) {

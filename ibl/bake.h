@@ -9,6 +9,7 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,8 @@ struct BakeLayout {
                                       // and solid angles (w), face by face, row by row
   ref::PyramidLayout source, prefiltered, irradiance;
   ref::Table2DLayout dfg;
-  int64_t table_scratch = 0;  // the prefilter tables as the table kernel writes them, then compacted
+  int64_t table_scratch =
+      0;  // the prefilter tables as the table kernel writes them, then compacted
   int64_t total = 0;
 };
 
@@ -86,6 +88,11 @@ struct BakeResult {
   ref::IblEnvironment environment() const;  // for shading with the result
 };
 
+// The bake's kernels (ibl/bake/NAME.comp) as `Baker` compiles them for `params` with `overrides`:
+// two bakes whose kernel sources, parameters and input are the same give the same texels.
+std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
+    const BakeParams& params, const gpu::IncludeOptions& overrides = {});
+
 class Baker {
  public:
   // Compiles the bake kernels; `overrides` replace included files (mutants). ShaderError if a
@@ -98,6 +105,10 @@ class Baker {
   // Binds the environment buffer of the last bake, still on the GPU, where ibl/cubemap.glsl
   // reads and writes it (binding and texture unit PBR_ENV_BINDING), for shading kernels.
   void bindEnvironment() const;
+  // Takes `result` as the last bake, without baking: its texels go into the environment buffer
+  // and are bound as bindEnvironment does. For a result baked from the same kernel sources and
+  // parameters (bakeKernelSources), which this bake would repeat texel for texel.
+  void adopt(const BakeResult& result);
 
  private:
   BakeParams params_;

@@ -6,11 +6,10 @@
 
 #include "brdf/brdf.glsl"
 #include "ibl/cubemap.glsl"
+#include "ibl/dfg_form.glsl"
 
 const int LOD_MAPPING_LINEAR = 0;    // lod = r (levels - 1): level l holds roughness l / (levels - 1)
 const int LOD_MAPPING_FILAMENT = 1;  // lod = r (2 - r) (levels - 1) (Filament's perceptualRoughnessToLod)
-const int DFG_FORM_SINGLE = 0;       // table (A, B): specular f0 A + B
-const int DFG_FORM_MULTISCATTER = 1; // table (B, A + B) (Filament): specular mix(x, y, f0)
 
 struct IblEnvironment {
   CubePyramid prefiltered;

@@ -1,6 +1,9 @@
 // The IBL checks prove they catch bugs: each seeded bug of ibl/mutants.json fails them.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
+#include "check/ibl_check.h"
 #include "check/ibl_stage.h"
 #include "check/sweep.h"
 #include "ibl/environments.h"
@@ -36,6 +39,65 @@ TEST_P(IblMutant, IsCaught) {
   EXPECT_TRUE(out.compiled) << out.compile_log;
   EXPECT_TRUE(out.caught) << m.id << " (" << m.description << ") survived";
   EXPECT_GT(out.max_bound_ratio, 10.0) << m.id << " is caught only narrowly";
+}
+
+const Mutant& mutantNamed(const std::string& id) {
+  for (const auto& m : iblMutants().mutants)
+    if (m.id == id) return m;
+  throw std::runtime_error("no IBL mutant " + id);
+}
+
+void expectSameOutcome(const MutantOutcome& a, const MutantOutcome& b) {
+  EXPECT_EQ(a.caught, b.caught);
+  EXPECT_EQ(a.caught_by, b.caught_by);
+  EXPECT_EQ(a.failures, b.failures);
+  EXPECT_EQ(a.max_bound_ratio, b.max_bound_ratio);
+  EXPECT_EQ(a.max_bias_ratio, b.max_bias_ratio);
+}
+
+class IblBakeReuse : public test::GpuSuite {};
+
+// A mutant of the lookups alone bakes with the checked kernels' sources, so it may take their bake;
+// a mutant of a file a bake kernel includes may not.
+TEST_F(IblBakeReuse, OnlyAMutantOutsideTheBakeKernelsHasTheCheckedBakesKey) {
+  const Image env = ibl::loadEnvironment("builtin:sky");
+  const ibl::BakeParams p = IblStageOptions::smallBake();
+  const std::string checked = bakeKey(p, {}, env);
+  // (compared as booleans: a failure prints no megabytes of key)
+  EXPECT_TRUE(bakeKey(p, mutantOverride(mutantNamed("lut-axes-swapped")), env) == checked);
+  EXPECT_TRUE(bakeKey(p, mutantOverride(mutantNamed("irradiance-at-R")), env) == checked);
+  EXPECT_FALSE(bakeKey(p, mutantOverride(mutantNamed("prefilter-without-NoL")), env) == checked);
+  EXPECT_FALSE(bakeKey(p, mutantOverride(mutantNamed("direct-k-in-lut")), env) == checked);
+  ibl::BakeParams larger = p;
+  larger.size *= 2;
+  EXPECT_FALSE(bakeKey(larger, {}, env) == checked);
+  Image other = env;
+  other.pixels[0] += 1.0f;
+  EXPECT_FALSE(bakeKey(p, {}, other) == checked);
+}
+
+// Taking the checked bake decides a mutant exactly as baking it again does; and the bake is taken
+// (a cached bake with a corrupted DFG table changes the outcome).
+TEST_F(IblBakeReuse, AMutantThatTakesTheCheckedBakeHasTheOutcomeOfBakingItself) {
+  const Image env = ibl::loadEnvironment("builtin:sky");
+  const auto samples = generateSamples(defaultSweep(), 0, 20000);
+  const ibl::BakeParams p = IblStageOptions::smallBake();
+  const Mutant& m = mutantNamed("irradiance-at-R");
+  IblReferenceCache baking;
+  const MutantOutcome baked = runIblMutant(m, env, p, samples, baking, {});
+  IblReferenceCache taking;
+  taking.bake_key = bakeKey(p, {}, env);
+  taking.bake = ibl::Baker(p).bake(env);
+  const MutantOutcome taken = runIblMutant(m, env, p, samples, taking, {});
+  EXPECT_TRUE(taken.caught);
+  expectSameOutcome(baked, taken);
+
+  IblReferenceCache corrupted = taking;
+  const auto& L = corrupted.bake->layout;
+  for (int64_t k = 0; k < int64_t{L.dfg.width} * L.dfg.height; ++k)
+    corrupted.bake->env[static_cast<size_t>(L.dfg.offset + k)] = glm::vec4(0.0f);
+  const MutantOutcome from_corrupted = runIblMutant(m, env, p, samples, corrupted, {});
+  EXPECT_NE(from_corrupted.failures, baked.failures);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, IblMutant,

@@ -3,8 +3,9 @@
 // (y + 0.5) / height. Twin: reference/dfg.h.
 layout(local_size_x = 8, local_size_y = 8) in;
 
+#include "ibl/cubemap.glsl"
 #include "ibl/dfg.glsl"
-#include "ibl/ibl.glsl"
+#include "ibl/dfg_form.glsl"
 
 uniform Table2D u_dst;
 uniform int u_count;

@@ -94,9 +94,12 @@ StageResult renderResult(const render::Frame& f, const render::Renderer& rendere
 
 namespace {
 
-// The stage's own check: the frame, its reference and the pixel check.
-StageResult framePixelCheck(const FrameStageOptions& o) {
+// The stage's own check: the frame, its reference and the pixel check; the renderer's bake into
+// `bake`, for the mutants.
+StageResult framePixelCheck(const FrameStageOptions& o,
+                            std::shared_ptr<const ibl::KeyedBake>& bake) {
   render::Renderer renderer(o.scene, o.renderer);
+  bake = renderer.keyedBake();
   const render::Frame frame = renderer.renderRecorded();
   FrameComparison c = checkFrame(frame, renderer, o.model);
   Image reference = std::move(c.reference);
@@ -125,11 +128,13 @@ StageResult runFrameStage(const FrameStageOptions& o, util::Progress& progress) 
   const util::Stopwatch clock;
   const scene::Scene& s = o.scene;
   StageResult r;
+  // The checked renderer's bake: a mutant of a file the bake kernels do not include takes it.
+  render::RendererOptions mutant_options = o.renderer;
   if (o.part.checks()) {
     progress.start("frame: pixel check of " + std::to_string(s.width) + " x " +
                        std::to_string(s.height) + " pixels",
                    1);
-    r = framePixelCheck(o);
+    r = framePixelCheck(o, mutant_options.reuse_bake);
     progress.advance();
     progress.finish();
   } else {
@@ -142,7 +147,7 @@ StageResult runFrameStage(const FrameStageOptions& o, util::Progress& progress) 
   if (o.mutants)
     runMutants(r, loadMutants(frameMutantsFile()).mutants, o.part, "frame mutants", "mutants",
                progress,
-               [&](const Mutant& m) { return runFrameMutant(m, s, o.renderer, o.model); });
+               [&](const Mutant& m) { return runFrameMutant(m, s, mutant_options, o.model); });
   r.timing.seconds = clock.seconds();
   return r;
 }

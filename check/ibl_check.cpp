@@ -369,19 +369,3 @@ BakeComparison compareBake(const ibl::BakeResult& b, const ref::BrdfModel& model
 }
 
 }  // namespace pbrcheck::check
-
-namespace pbrcheck::check {
-
-std::string bakeKey(const ibl::BakeParams& params, const gpu::IncludeOptions& overrides,
-                    const Image& environment) {
-  std::string key = ibl::bakeParamsJson(params).dump();
-  for (const auto& [name, source] : ibl::bakeKernelSources(params, overrides))
-    key.append("\n").append(name).append("\n").append(source.text);
-  for (int extent : {environment.width, environment.height, environment.channels})
-    key.append("\n").append(std::to_string(extent));
-  key.append(reinterpret_cast<const char*>(environment.pixels.data()),
-             environment.pixels.size() * sizeof(float));
-  return key;
-}
-
-}  // namespace pbrcheck::check

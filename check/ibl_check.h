@@ -5,7 +5,7 @@
 
 #include <functional>
 #include <map>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,16 +22,10 @@ namespace pbrcheck::check {
 // leaves a stage's inputs unchanged reuses its reference (the expensive part of the check).
 struct IblReferenceCache {
   std::map<std::string, std::vector<ref::GlslFloat>> values;
-  // The checked kernels' bake, by what decides its texels (bakeKey): a mutant whose bake reads
-  // the same kernel sources takes it instead of baking the same texels again.
-  std::string bake_key;
-  std::optional<ibl::BakeResult> bake;
+  // The checked kernels' bake of the first environment: a mutant whose bake has the same key
+  // (ibl::bakeKey: a mutant of the lookups alone) takes it instead of baking the same texels.
+  std::shared_ptr<const ibl::KeyedBake> bake;
 };
-
-// What decides a bake's texels: its parameters, its kernels' sources (ibl::bakeKernelSources,
-// with `overrides`) and the input image's texels.
-std::string bakeKey(const ibl::BakeParams& params, const gpu::IncludeOptions& overrides,
-                    const Image& environment);
 
 // The bake's rows, each named by its reference twin: equirectToCubeTexel (level 0 of the source),
 // downsampleTexel, cubeBorderSource (every border texel of every pyramid), prefilterSample (the

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
+#include <optional>
 
 #include "check/dfg_oracles.h"
 #include "check/sweep.h"
@@ -255,13 +257,14 @@ MutantOutcome runIblMutant(const Mutant& m, const Image& environment, const ibl:
     ibl::Baker baker(params, overrides);
     IblLookupKernel kernel(overrides);
     // A mutant of the lookups alone bakes what the checked kernels baked: their bake is taken.
-    const bool same_bake = cache.bake && cache.bake_key == bakeKey(params, overrides, environment);
+    const bool same_bake =
+        cache.bake && cache.bake->key == ibl::bakeKey(params, overrides, environment);
     std::optional<ibl::BakeResult> own;
     if (same_bake)
-      baker.adopt(*cache.bake);
+      baker.adopt(cache.bake->result);
     else
       own = baker.bake(environment);
-    const ibl::BakeResult& bake = same_bake ? *cache.bake : *own;
+    const ibl::BakeResult& bake = same_bake ? cache.bake->result : *own;
     return mutantOutcome(m, equivalenceRows(bake, baker, kernel, samples, &cache, model, ""));
   } catch (const gpu::ShaderError& e) {
     return uncompiledMutant(m, e.what());
@@ -293,8 +296,8 @@ void addIblChecks(StageResult& r, const IblStageOptions& o, const ref::BrdfModel
         {"equivalence " + spec + " (bake " + format("%.0f", bake.total_ms) + " ms on the GPU)",
          env_clock.seconds()});
     if (e == 0) {  // for the mutants of the lookups alone
-      cache.bake_key = bakeKey(o.equivalence_bake, {}, images(spec));
-      cache.bake = std::move(bake);
+      cache.bake = std::make_shared<const ibl::KeyedBake>(
+          ibl::KeyedBake{ibl::bakeKey(o.equivalence_bake, {}, images(spec)), std::move(bake)});
     }
     progress.advance();
   }

@@ -11,6 +11,7 @@
 #include "gpu/gl_faults.h"
 #include "gpu/shader_library.h"
 #include "gpu/watchdog.h"
+#include "ibl/bake_output.h"
 #include "ibl/sample_sequence.h"
 #include "io/error.h"
 #include "reference/cubemap.h"
@@ -168,6 +169,18 @@ std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
         name, gpu::loadProjectShader(std::string("ibl/bake/") + name + ".comp", options));
   }
   return kernels;
+}
+
+std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrides,
+                    const Image& equirect) {
+  std::string key = bakeParamsJson(params).dump();
+  for (const auto& [name, source] : bakeKernelSources(params, overrides))
+    key.append("\n").append(name).append("\n").append(source.text);
+  for (int extent : {equirect.width, equirect.height, equirect.channels})
+    key.append("\n").append(std::to_string(extent));
+  key.append(reinterpret_cast<const char*>(equirect.pixels.data()),
+             equirect.pixels.size() * sizeof(float));
+  return key;
 }
 
 void Baker::adopt(const BakeResult& result) {

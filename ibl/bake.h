@@ -9,8 +9,8 @@
 #include <array>
 #include <functional>
 #include <map>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gpu/buffer.h"
@@ -92,6 +92,18 @@ struct BakeResult {
 // two bakes whose kernel sources, parameters and input are the same give the same texels.
 std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
     const BakeParams& params, const gpu::IncludeOptions& overrides = {});
+
+// What decides a bake's texels: its parameters, its kernels' sources (bakeKernelSources, with
+// `overrides`) and the input image's texels. Equal keys, equal bakes (on one GPU and driver).
+std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrides,
+                    const Image& equirect);
+
+// A bake with its key: whoever would bake with the same key may take the result instead
+// (Baker::adopt).
+struct KeyedBake {
+  std::string key;
+  BakeResult result;
+};
 
 class Baker {
  public:

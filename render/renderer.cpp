@@ -284,7 +284,7 @@ Image readTexture(GLuint tex, int w, int h, int channels_out) {
 
 struct Renderer::Impl {
   ibl::Baker baker;
-  ibl::BakeResult environment;
+  std::shared_ptr<const ibl::KeyedBake> bake;  // the environment's
   std::vector<std::unique_ptr<GpuMesh>> meshes;
   std::map<std::string, std::unique_ptr<GpuTexture>> textures;
   std::vector<Draw> draws;
@@ -427,7 +427,15 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
                 p.material >= 0 ? &model.materials[static_cast<size_t>(p.material)] : nullptr);
     }
   }
-  I.environment = I.baker.bake(environment);
+  std::string key = ibl::bakeKey(
+      o.bake, o.bake_with_overrides ? o.overrides : gpu::IncludeOptions{}, environment);
+  if (o.reuse_bake && o.reuse_bake->key == key) {
+    I.baker.adopt(o.reuse_bake->result);
+    I.bake = o.reuse_bake;
+  } else {
+    I.bake = std::make_shared<const ibl::KeyedBake>(
+        ibl::KeyedBake{std::move(key), I.baker.bake(environment)});
+  }
   if (s.light.show_mesh) {
     I.meshes.push_back(std::make_unique<GpuMesh>(scene::uvSphere(16)));
     I.light_mesh = I.meshes.back().get();
@@ -449,7 +457,8 @@ void Renderer::setMaterialOverride(std::optional<float> roughness, std::optional
   impl_->maps_override = maps;
   impl_->applyOverride();
 }
-const ibl::BakeResult& Renderer::environment() const { return impl_->environment; }
+const ibl::BakeResult& Renderer::environment() const { return impl_->bake->result; }
+std::shared_ptr<const ibl::KeyedBake> Renderer::keyedBake() const { return impl_->bake; }
 
 namespace {
 
@@ -568,7 +577,7 @@ static void drawFrame(Renderer::Impl& I, const scene::Scene& s, const glm::mat4&
   if (I.skybox) {
     const gpu::Program& p = record ? I.skybox_record : I.skybox_program;
     setMat4(p.id(), "u_inverseViewProjection", inverse_vp);
-    setIbl(p.id(), I.environment);
+    setIbl(p.id(), I.bake->result);
     setFloat(p.id(), "u_envIntensity", s.environment.intensity);
     setVec2(p.id(), "u_viewport", glm::vec2(s.width, s.height));
     if (record) setIvec4(p.id(), "u_recordRect", rect);
@@ -594,7 +603,7 @@ static void drawFrame(Renderer::Impl& I, const scene::Scene& s, const glm::mat4&
     glDepthMask(GL_FALSE);
     glDepthFunc(GL_EQUAL);
     const GLuint p = I.frame_record.id();
-    setFrameUniforms(p, s, vp, I.environment);
+    setFrameUniforms(p, s, vp, I.bake->result);
     setIvec4(p, "u_recordRect", rect);
     glUseProgram(p);
     for (size_t k = 0; k < I.draws.size(); ++k) {
@@ -604,7 +613,7 @@ static void drawFrame(Renderer::Impl& I, const scene::Scene& s, const glm::mat4&
     glDepthFunc(GL_LESS);
   } else {
     const GLuint p = I.frame.id();
-    setFrameUniforms(p, s, vp, I.environment);
+    setFrameUniforms(p, s, vp, I.bake->result);
     glUseProgram(p);
     glDepthFunc(GL_LESS);
     for (size_t k = 0; k < I.draws.size(); ++k)

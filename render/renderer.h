@@ -54,6 +54,9 @@ struct RendererOptions {
   // Whether the bake's shaders take the stand-ins too; a mapped BRDF (check/brdf_mapping.h)
   // defines the contract the frame needs, not the helpers the DFG bake includes.
   bool bake_with_overrides = true;
+  // A bake to take instead of baking where its key is this renderer's (ibl::bakeKey: the same
+  // environment, parameters and bake kernel sources), e.g. the checked shader's for its mutants.
+  std::shared_ptr<const ibl::KeyedBake> reuse_bake;
 };
 
 struct Frame {
@@ -105,6 +108,7 @@ class Renderer {
   const scene::Scene& scene() const { return scene_; }
   const std::vector<DrawInfo>& draws() const;
   const ibl::BakeResult& environment() const;
+  std::shared_ptr<const ibl::KeyedBake> keyedBake() const;  // for RendererOptions::reuse_bake
   glm::mat4 viewProjection() const;
   size_t triangles() const;
 

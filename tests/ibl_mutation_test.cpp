@@ -1,6 +1,7 @@
 // The IBL checks prove they catch bugs: each seeded bug of ibl/mutants.json fails them.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 
 #include "check/ibl_check.h"
@@ -62,18 +63,19 @@ class IblBakeReuse : public test::GpuSuite {};
 TEST_F(IblBakeReuse, OnlyAMutantOutsideTheBakeKernelsHasTheCheckedBakesKey) {
   const Image env = ibl::loadEnvironment("builtin:sky");
   const ibl::BakeParams p = IblStageOptions::smallBake();
-  const std::string checked = bakeKey(p, {}, env);
+  const std::string checked = ibl::bakeKey(p, {}, env);
   // (compared as booleans: a failure prints no megabytes of key)
-  EXPECT_TRUE(bakeKey(p, mutantOverride(mutantNamed("lut-axes-swapped")), env) == checked);
-  EXPECT_TRUE(bakeKey(p, mutantOverride(mutantNamed("irradiance-at-R")), env) == checked);
-  EXPECT_FALSE(bakeKey(p, mutantOverride(mutantNamed("prefilter-without-NoL")), env) == checked);
-  EXPECT_FALSE(bakeKey(p, mutantOverride(mutantNamed("direct-k-in-lut")), env) == checked);
+  EXPECT_TRUE(ibl::bakeKey(p, mutantOverride(mutantNamed("lut-axes-swapped")), env) == checked);
+  EXPECT_TRUE(ibl::bakeKey(p, mutantOverride(mutantNamed("irradiance-at-R")), env) == checked);
+  EXPECT_FALSE(ibl::bakeKey(p, mutantOverride(mutantNamed("prefilter-without-NoL")), env) ==
+               checked);
+  EXPECT_FALSE(ibl::bakeKey(p, mutantOverride(mutantNamed("direct-k-in-lut")), env) == checked);
   ibl::BakeParams larger = p;
   larger.size *= 2;
-  EXPECT_FALSE(bakeKey(larger, {}, env) == checked);
+  EXPECT_FALSE(ibl::bakeKey(larger, {}, env) == checked);
   Image other = env;
   other.pixels[0] += 1.0f;
-  EXPECT_FALSE(bakeKey(p, {}, other) == checked);
+  EXPECT_FALSE(ibl::bakeKey(p, {}, other) == checked);
 }
 
 // Taking the checked bake decides a mutant exactly as baking it again does; and the bake is taken
@@ -86,16 +88,18 @@ TEST_F(IblBakeReuse, AMutantThatTakesTheCheckedBakeHasTheOutcomeOfBakingItself) 
   IblReferenceCache baking;
   const MutantOutcome baked = runIblMutant(m, env, p, samples, baking, {});
   IblReferenceCache taking;
-  taking.bake_key = bakeKey(p, {}, env);
-  taking.bake = ibl::Baker(p).bake(env);
+  taking.bake = std::make_shared<const ibl::KeyedBake>(
+      ibl::KeyedBake{ibl::bakeKey(p, {}, env), ibl::Baker(p).bake(env)});
   const MutantOutcome taken = runIblMutant(m, env, p, samples, taking, {});
   EXPECT_TRUE(taken.caught);
   expectSameOutcome(baked, taken);
 
-  IblReferenceCache corrupted = taking;
-  const auto& L = corrupted.bake->layout;
+  auto bad = std::make_shared<ibl::KeyedBake>(*taking.bake);
+  const auto& L = bad->result.layout;
   for (int64_t k = 0; k < int64_t{L.dfg.width} * L.dfg.height; ++k)
-    corrupted.bake->env[static_cast<size_t>(L.dfg.offset + k)] = glm::vec4(0.0f);
+    bad->result.env[static_cast<size_t>(L.dfg.offset + k)] = glm::vec4(0.0f);
+  IblReferenceCache corrupted;
+  corrupted.bake = bad;
   const MutantOutcome from_corrupted = runIblMutant(m, env, p, samples, corrupted, {});
   EXPECT_NE(from_corrupted.failures, baked.failures);
 }

@@ -176,10 +176,9 @@ std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrid
   std::string key = bakeParamsJson(params).dump();
   for (const auto& [name, source] : bakeKernelSources(params, overrides))
     key.append("\n").append(name).append("\n").append(source.text);
-  for (int extent : {equirect.width, equirect.height, equirect.channels})
-    key.append("\n").append(std::to_string(extent));
-  key.append(reinterpret_cast<const char*>(equirect.pixels.data()),
-             equirect.pixels.size() * sizeof(float));
+  // The input by its SHA-1 (shape and values), not a copy: a renderer keeps its key, and an 8K
+  // environment is 400 MB of texels.
+  key.append("\n").append(pixelHash(equirect));
   return key;
 }
 

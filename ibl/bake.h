@@ -94,7 +94,8 @@ std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
     const BakeParams& params, const gpu::IncludeOptions& overrides = {});
 
 // What decides a bake's texels: its parameters, its kernels' sources (bakeKernelSources, with
-// `overrides`) and the input image's texels. Equal keys, equal bakes (on one GPU and driver).
+// `overrides`) and the input image (its SHA-1, io/image_io.h pixelHash). Equal keys, equal bakes
+// (on one GPU and driver).
 std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrides,
                     const Image& equirect);
 

@@ -23,7 +23,7 @@ namespace pbrcheck::check {
 struct IblReferenceCache {
   std::map<std::string, std::vector<ref::GlslFloat>> values;
   // The checked kernels' bake of the first environment: a mutant whose bake has the same key
-  // (ibl::bakeKey: a mutant of the lookups alone) takes it instead of baking the same texels.
+  // and input (ibl::isBakeOf: a mutant of the lookups alone) takes it instead of baking again.
   std::shared_ptr<const ibl::KeyedBake> bake;
 };
 

@@ -258,7 +258,7 @@ MutantOutcome runIblMutant(const Mutant& m, const Image& environment, const ibl:
     IblLookupKernel kernel(overrides);
     // A mutant of the lookups alone bakes what the checked kernels baked: their bake is taken.
     const bool same_bake =
-        cache.bake && cache.bake->key == ibl::bakeKey(params, overrides, environment);
+        cache.bake && ibl::isBakeOf(*cache.bake, ibl::bakeKey(params, overrides), environment);
     std::optional<ibl::BakeResult> own;
     if (same_bake)
       baker.adopt(cache.bake->result);
@@ -297,7 +297,7 @@ void addIblChecks(StageResult& r, const IblStageOptions& o, const ref::BrdfModel
          env_clock.seconds()});
     if (e == 0) {  // for the mutants of the lookups alone
       cache.bake = std::make_shared<const ibl::KeyedBake>(
-          ibl::KeyedBake{ibl::bakeKey(o.equivalence_bake, {}, images(spec)), std::move(bake)});
+          ibl::KeyedBake{ibl::bakeKey(o.equivalence_bake), std::move(bake)});
     }
     progress.advance();
   }

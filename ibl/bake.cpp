@@ -171,15 +171,31 @@ std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
   return kernels;
 }
 
-std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrides,
-                    const Image& equirect) {
+std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrides) {
   std::string key = bakeParamsJson(params).dump();
   for (const auto& [name, source] : bakeKernelSources(params, overrides))
     key.append("\n").append(name).append("\n").append(source.text);
-  // The input by its SHA-1 (shape and values), not a copy: a renderer keeps its key, and an 8K
-  // environment is 400 MB of texels.
-  key.append("\n").append(pixelHash(equirect));
   return key;
+}
+
+bool isBakeOf(const KeyedBake& bake, const std::string& key, const Image& equirect) {
+  const BakeLayout& L = bake.result.layout;
+  if (bake.key != key || L.equirect.width != equirect.width ||
+      L.equirect.height != equirect.height || equirect.channels < 3)
+    return false;
+  // Compared by their bits, as Baker::bake uploads them (rgb of each texel, row by row).
+  const auto same = [](float a, float b) {
+    return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b);
+  };
+  for (int y = 0; y < equirect.height; ++y)
+    for (int x = 0; x < equirect.width; ++x) {
+      const glm::vec4& t =
+          bake.result.env[static_cast<size_t>(L.equirect.offset + int64_t{y} * equirect.width + x)];
+      if (!same(t.x, equirect.at(x, y, 0)) || !same(t.y, equirect.at(x, y, 1)) ||
+          !same(t.z, equirect.at(x, y, 2)))
+        return false;
+    }
+  return true;
 }
 
 void Baker::adopt(const BakeResult& result) {

@@ -93,18 +93,21 @@ struct BakeResult {
 std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
     const BakeParams& params, const gpu::IncludeOptions& overrides = {});
 
-// What decides a bake's texels: its parameters, its kernels' sources (bakeKernelSources, with
-// `overrides`) and the input image (its SHA-1, io/image_io.h pixelHash). Equal keys, equal bakes
-// (on one GPU and driver).
-std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrides,
-                    const Image& equirect);
+// What decides a bake's texels besides its input: its parameters and its kernels' sources
+// (bakeKernelSources, with `overrides`). The same key and input, the same bake (on one GPU and
+// driver).
+std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrides = {});
 
-// A bake with its key: whoever would bake with the same key may take the result instead
-// (Baker::adopt).
+// A bake with its key: whoever would bake the same input with the same key may take the result
+// instead (isBakeOf, Baker::adopt).
 struct KeyedBake {
   std::string key;
   BakeResult result;
 };
+
+// Whether `bake` is what a bake with `key` of `equirect` gives: the same key and, bit for bit, the
+// same input texels (a bake keeps its input at the start of its buffer, BakeLayout::equirect).
+bool isBakeOf(const KeyedBake& bake, const std::string& key, const Image& equirect);
 
 class Baker {
  public:

@@ -427,9 +427,9 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
                 p.material >= 0 ? &model.materials[static_cast<size_t>(p.material)] : nullptr);
     }
   }
-  std::string key = ibl::bakeKey(
-      o.bake, o.bake_with_overrides ? o.overrides : gpu::IncludeOptions{}, environment);
-  if (o.reuse_bake && o.reuse_bake->key == key) {
+  std::string key =
+      ibl::bakeKey(o.bake, o.bake_with_overrides ? o.overrides : gpu::IncludeOptions{});
+  if (o.reuse_bake && ibl::isBakeOf(*o.reuse_bake, key, environment)) {
     I.baker.adopt(o.reuse_bake->result);
     I.bake = o.reuse_bake;
   } else {

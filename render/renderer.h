@@ -54,7 +54,7 @@ struct RendererOptions {
   // Whether the bake's shaders take the stand-ins too; a mapped BRDF (check/brdf_mapping.h)
   // defines the contract the frame needs, not the helpers the DFG bake includes.
   bool bake_with_overrides = true;
-  // A bake to take instead of baking where its key is this renderer's (ibl::bakeKey: the same
+  // A bake to take instead of baking where it is this renderer's bake (ibl::isBakeOf: the same
   // environment, parameters and bake kernel sources), e.g. the checked shader's for its mutants.
   std::shared_ptr<const ibl::KeyedBake> reuse_bake;
 };

@@ -58,24 +58,28 @@ void expectSameOutcome(const MutantOutcome& a, const MutantOutcome& b) {
 
 class IblBakeReuse : public test::GpuSuite {};
 
-// A mutant of the lookups alone bakes with the checked kernels' sources, so it may take their bake;
-// a mutant of a file a bake kernel includes may not.
-TEST_F(IblBakeReuse, OnlyAMutantOutsideTheBakeKernelsHasTheCheckedBakesKey) {
+// A mutant of the lookups alone bakes the same input with the checked kernels' sources, so it may
+// take their bake; a mutant of a file a bake kernel includes, other parameters or another input
+// (one texel's blue) may not.
+TEST_F(IblBakeReuse, OnlyTheSameKernelsParametersAndInputTakeTheCheckedBake) {
   const Image env = ibl::loadEnvironment("builtin:sky");
   const ibl::BakeParams p = IblStageOptions::smallBake();
-  const std::string checked = ibl::bakeKey(p, {}, env);
-  // (compared as booleans: a failure prints no megabytes of key)
-  EXPECT_TRUE(ibl::bakeKey(p, mutantOverride(mutantNamed("lut-axes-swapped")), env) == checked);
-  EXPECT_TRUE(ibl::bakeKey(p, mutantOverride(mutantNamed("irradiance-at-R")), env) == checked);
-  EXPECT_FALSE(ibl::bakeKey(p, mutantOverride(mutantNamed("prefilter-without-NoL")), env) ==
-               checked);
-  EXPECT_FALSE(ibl::bakeKey(p, mutantOverride(mutantNamed("direct-k-in-lut")), env) == checked);
+  const ibl::KeyedBake checked{ibl::bakeKey(p), ibl::Baker(p).bake(env)};
+  auto takes = [&](const gpu::IncludeOptions& overrides, const ibl::BakeParams& params,
+                   const Image& input) {
+    return ibl::isBakeOf(checked, ibl::bakeKey(params, overrides), input);
+  };
+  EXPECT_TRUE(takes({}, p, env));
+  EXPECT_TRUE(takes(mutantOverride(mutantNamed("lut-axes-swapped")), p, env));
+  EXPECT_TRUE(takes(mutantOverride(mutantNamed("irradiance-at-R")), p, env));
+  EXPECT_FALSE(takes(mutantOverride(mutantNamed("prefilter-without-NoL")), p, env));
+  EXPECT_FALSE(takes(mutantOverride(mutantNamed("direct-k-in-lut")), p, env));
   ibl::BakeParams larger = p;
   larger.size *= 2;
-  EXPECT_FALSE(ibl::bakeKey(larger, {}, env) == checked);
+  EXPECT_FALSE(takes({}, larger, env));
   Image other = env;
-  other.pixels[0] += 1.0f;
-  EXPECT_FALSE(ibl::bakeKey(p, {}, other) == checked);
+  other.pixels[other.pixels.size() - 1] += 1.0f;  // the last texel's blue
+  EXPECT_FALSE(takes({}, p, other));
 }
 
 // Taking the checked bake decides a mutant exactly as baking it again does; and the bake is taken
@@ -89,7 +93,7 @@ TEST_F(IblBakeReuse, AMutantThatTakesTheCheckedBakeHasTheOutcomeOfBakingItself) 
   const MutantOutcome baked = runIblMutant(m, env, p, samples, baking, {});
   IblReferenceCache taking;
   taking.bake = std::make_shared<const ibl::KeyedBake>(
-      ibl::KeyedBake{ibl::bakeKey(p, {}, env), ibl::Baker(p).bake(env)});
+      ibl::KeyedBake{ibl::bakeKey(p), ibl::Baker(p).bake(env)});
   const MutantOutcome taken = runIblMutant(m, env, p, samples, taking, {});
   EXPECT_TRUE(taken.caught);
   expectSameOutcome(baked, taken);

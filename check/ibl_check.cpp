@@ -11,7 +11,6 @@
 #include "gpu/gl_faults.h"
 #include "gpu/shader_library.h"
 #include "gpu/watchdog.h"
-#include "ibl/bake_output.h"
 #include "reference/bake.h"
 #include "reference/irradiance.h"
 #include "reference/prefilter.h"

@@ -257,8 +257,7 @@ MutantOutcome runIblMutant(const Mutant& m, const Image& environment, const ibl:
     ibl::Baker baker(params, overrides);
     IblLookupKernel kernel(overrides);
     // A mutant of the lookups alone bakes what the checked kernels baked: their bake is taken.
-    const bool same_bake =
-        cache.bake && ibl::isBakeOf(*cache.bake, ibl::bakeKey(params, overrides), environment);
+    const bool same_bake = cache.bake && ibl::isBakeOf(*cache.bake, baker.key(), environment);
     std::optional<ibl::BakeResult> own;
     if (same_bake)
       baker.adopt(cache.bake->result);
@@ -296,8 +295,8 @@ void addIblChecks(StageResult& r, const IblStageOptions& o, const ref::BrdfModel
         {"equivalence " + spec + " (bake " + format("%.0f", bake.total_ms) + " ms on the GPU)",
          env_clock.seconds()});
     if (e == 0) {  // for the mutants of the lookups alone
-      cache.bake = std::make_shared<const ibl::KeyedBake>(
-          ibl::KeyedBake{ibl::bakeKey(o.equivalence_bake), std::move(bake)});
+      cache.bake =
+          std::make_shared<const ibl::KeyedBake>(ibl::KeyedBake{baker.key(), std::move(bake)});
     }
     progress.advance();
   }

@@ -23,6 +23,15 @@ constexpr GLuint kEnvBinding = 4, kSequenceBinding = 5;
 
 bool isPowerOfTwo(int x) { return x > 0 && (x & (x - 1)) == 0; }
 
+// bakeKey of kernels already loaded.
+std::string keyOf(const BakeParams& params,
+                  const std::vector<std::pair<std::string, gpu::ShaderSource>>& kernels) {
+  std::string key = bakeParamsJson(params).dump();
+  for (const auto& [name, source] : kernels)
+    key.append("\n").append(name).append("\n").append(source.text);
+  return key;
+}
+
 void setUniform(const gpu::Program& p, const std::string& name, int v) {
   glProgramUniform1i(p.id(), glGetUniformLocation(p.id(), name.c_str()), v);
 }
@@ -140,6 +149,14 @@ ref::IblEnvironment BakeResult::environment() const {
   return e;
 }
 
+void Baker::sizeEnvironment(int64_t texels) {
+  if (env_texels_ == texels)
+    return;  // the buffer is kept from one bake to the next of the same size
+  env_ = gpu::StorageBuffer(static_cast<size_t>(texels) * sizeof(glm::vec4));
+  env_view_ = gpu::TextureBufferView(env_, GL_RGBA32F);
+  env_texels_ = texels;
+}
+
 void Baker::bindEnvironment() const {
   env_.bindBase(kEnvBinding);
   env_view_.bindUnit(kEnvBinding);
@@ -152,8 +169,9 @@ Baker::Baker(const BakeParams& params, const gpu::IncludeOptions& overrides) : p
   if (watchdog_name_.empty()) watchdog_name_ = "the IBL bake kernels (ibl/bake/)";
   if (const std::string problem = params.validate(); !problem.empty())
     throw InputError("bake parameters: " + problem);
-  for (const auto& [name, source] : bakeKernelSources(params, overrides))
-    programs_[name] = gpu::Program::compute(source);
+  const auto kernels = bakeKernelSources(params, overrides);
+  for (const auto& [name, source] : kernels) programs_[name] = gpu::Program::compute(source);
+  key_ = keyOf(params, kernels);
 }
 
 std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
@@ -172,10 +190,7 @@ std::vector<std::pair<std::string, gpu::ShaderSource>> bakeKernelSources(
 }
 
 std::string bakeKey(const BakeParams& params, const gpu::IncludeOptions& overrides) {
-  std::string key = bakeParamsJson(params).dump();
-  for (const auto& [name, source] : bakeKernelSources(params, overrides))
-    key.append("\n").append(name).append("\n").append(source.text);
-  return key;
+  return keyOf(params, bakeKernelSources(params, overrides));
 }
 
 bool isBakeOf(const KeyedBake& bake, const std::string& key, const Image& equirect) {
@@ -203,11 +218,7 @@ void Baker::adopt(const BakeResult& result) {
   if (static_cast<int64_t>(result.env.size()) != total)
     throw std::logic_error("Baker::adopt: the result holds " + std::to_string(result.env.size()) +
                            " texels, its layout " + std::to_string(total));
-  if (env_texels_ != total) {
-    env_ = gpu::StorageBuffer(static_cast<size_t>(total) * sizeof(glm::vec4));
-    env_view_ = gpu::TextureBufferView(env_, GL_RGBA32F);
-    env_texels_ = total;
-  }
+  sizeEnvironment(total);
   env_.upload(result.env.data(), result.env.size() * sizeof(glm::vec4));
   bindEnvironment();
 }
@@ -253,11 +264,7 @@ BakeResult Baker::bake(const Image& equirect, util::Progress& progress) {
     throw InputError("bake: the environment needs " + std::to_string(L.total) +
                      " texels, more than this GPU's texture buffers hold (" +
                      std::to_string(max_texels) + "); use a smaller size or image");
-  if (env_texels_ != L.total) {  // the buffer is kept from one bake to the next of the same size
-    env_ = gpu::StorageBuffer(static_cast<size_t>(L.total) * sizeof(glm::vec4));
-    env_view_ = gpu::TextureBufferView(env_, GL_RGBA32F);
-    env_texels_ = L.total;
-  }
+  sizeEnvironment(L.total);
   env_.upload(host.data(), host.size() * sizeof(glm::vec4));
   bindEnvironment();
   r.sequence = hammersleySequence(params_.samples);

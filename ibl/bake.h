@@ -58,8 +58,8 @@ struct BakeLayout {
                                       // and solid angles (w), face by face, row by row
   ref::PyramidLayout source, prefiltered, irradiance;
   ref::Table2DLayout dfg;
-  int64_t table_scratch =
-      0;  // the prefilter tables as the table kernel writes them, then compacted
+  // The prefilter tables as the table kernel writes them, then compacted.
+  int64_t table_scratch = 0;
   int64_t total = 0;
 };
 
@@ -125,13 +125,18 @@ class Baker {
   // and are bound as bindEnvironment does. For a result baked from the same kernel sources and
   // parameters (bakeKernelSources), which this bake would repeat texel for texel.
   void adopt(const BakeResult& result);
+  // bakeKey of this baker's parameters and kernels, from the sources it compiled.
+  const std::string& key() const { return key_; }
 
  private:
+  void sizeEnvironment(int64_t texels);  // env_ and its view, for `texels` texels
+
   BakeParams params_;
   std::map<std::string, gpu::Program> programs_;
   gpu::StorageBuffer env_, sequence_;
   gpu::TextureBufferView env_view_;
   std::string watchdog_name_;  // the bake kernels, or the stand-ins for them
+  std::string key_;
   int64_t env_texels_ = 0;
 };
 

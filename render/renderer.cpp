@@ -427,14 +427,12 @@ Renderer::Renderer(const scene::Scene& s, const RendererOptions& o)
                 p.material >= 0 ? &model.materials[static_cast<size_t>(p.material)] : nullptr);
     }
   }
-  std::string key =
-      ibl::bakeKey(o.bake, o.bake_with_overrides ? o.overrides : gpu::IncludeOptions{});
-  if (o.reuse_bake && ibl::isBakeOf(*o.reuse_bake, key, environment)) {
+  if (o.reuse_bake && ibl::isBakeOf(*o.reuse_bake, I.baker.key(), environment)) {
     I.baker.adopt(o.reuse_bake->result);
     I.bake = o.reuse_bake;
   } else {
     I.bake = std::make_shared<const ibl::KeyedBake>(
-        ibl::KeyedBake{std::move(key), I.baker.bake(environment)});
+        ibl::KeyedBake{I.baker.key(), I.baker.bake(environment)});
   }
   if (s.light.show_mesh) {
     I.meshes.push_back(std::make_unique<GpuMesh>(scene::uvSphere(16)));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "check/brdf_sample.h"
+#include "check/brdf_term_rows.h"
 #include "reference/brdf_model.h"
 #include "reference/glsl_float.h"
 #include "reference/scene_vectors.h"
@@ -24,25 +25,8 @@ struct EntryPoint {
   std::string pattern;    // a regular expression that finds its definition
 };
 
-// What the GPU computed on the way to the terms, read back from its record (the rows
-// computeSceneVectors, computeF0 and pointLightAttenuation): each term is compared on these, its
-// own inputs, so that a row's error is its own arithmetic.
-struct GpuIntermediates {
-  ref::SceneVectors<ref::GlslFloat> sv;  // N, V, L exact; H, R and the dot products the GPU's
-  ref::Vec3<ref::GlslFloat> f0;
-  ref::GlslFloat distance, attenuation;
-  ref::Vec3<ref::GlslFloat> light_in;
-};
-
-// Everything a row's reference may read, for one configuration.
-struct BrdfTermInputs {
-  const BrdfSample* sample = nullptr;
-  ref::Vec3<ref::GlslFloat> N, V, L, P;  // the sample's floats, exact
-  ref::MatProps<ref::GlslFloat> mat;
-  ref::PointLight<ref::GlslFloat> light;
-  GpuIntermediates gpu;
-  const ref::BrdfModel* model = nullptr;
-};
+using GpuIntermediates = GpuIntermediatesOf<ref::GlslFloat>;
+using BrdfTermInputs = TermInputsOf<ref::GlslFloat>;
 
 struct BrdfTerm {
   std::string name;
@@ -53,8 +37,9 @@ struct BrdfTerm {
   // GLSL statements that store the components into `o[0..slots)` from `t` (TermInputs in
   // check/kernels/brdf_terms.comp: s, mat, sv, f0, light, distance, attenuation, lightIn).
   std::string glsl;
-  // The reference values of the components, in order; `gpu` holds the GPU's own values of the
-  // row's components, for a row whose later components take an earlier one as input.
+  // The reference values of the components, in order (rowReference of check/brdf_term_rows.h,
+  // by the row's name); `gpu` holds the GPU's own values of the row's components, for a row whose
+  // later components take an earlier one as input.
   std::function<void(const BrdfTermInputs&, const float* gpu, ref::GlslFloat* values)> reference;
   // Whether `reference` reads `gpu`: otherwise its values depend on the inputs alone, which lets a
   // mutant that changes only this row's values reuse them (check/brdf_reference_cache.h).
@@ -83,6 +68,7 @@ struct BrdfTermLayout {
   int slots = 0;  // vec4s per configuration
   // First slots of the rows the GPU's intermediates are read from (GpuIntermediates).
   int vectors_slot = 0, f0_slot = 0, light_slot = 0;
+  IntermediateSlots intermediates() const { return {vectors_slot, f0_slot, light_slot}; }
   int index(const std::string& name) const;  // -1 where absent
 };
 BrdfTermLayout brdfTermLayout(const std::string& source);

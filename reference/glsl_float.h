@@ -39,6 +39,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -85,6 +86,10 @@ struct GlslFloat {
   double value;  // uninitialised by default, like a float (glm's vector unions need that)
   double bound;
   double bias;  // <= bound
+
+  // One configuration (GlslFloatLanes, glsl_float_lanes.h, holds several).
+  static constexpr size_t kLanes = 1;
+  static GlslFloat fromLanes(const GlslFloat* g) { return g[0]; }
 
   GlslFloat() = default;
   // A constant of the shader or an input: its only error is its own rounding to float, the same
@@ -231,6 +236,22 @@ inline GlslFloat log2(GlslFloat x) {
   return GlslFloat::withBound(v, prop + spec, bias + spec);
 }
 
+// The error GLSL allows pow(x, y) = exp2(y * log2(x)) itself, at x^y = v whose propagated bound is
+// `prop`: log2's, carried through the product and exp2, and exp2's own.
+inline double powSpecification(double x, double y, double v, double prop) {
+  double spec = kFltMin;
+  if (x > 0.0) {
+    const double l = std::log2(x);
+    const double log_err = (x >= 0.5 && x <= 2.0) ? 0x1p-21 : ulps(3.0, std::abs(l));
+    const double m = y * l;
+    const double m_err = std::abs(y) * log_err + kUnitRoundoff * std::abs(m);
+    // exp2 near m: relative error ln2 * m_err from its argument, plus its own 3 + 2|m| ULP.
+    spec += scaleBound(std::expm1(std::log(2.0) * m_err) + ulps(3.0 + 2.0 * std::abs(m), 1.0),
+                       v + prop);
+  }
+  return spec;
+}
+
 // pow(x, y) for a constant exponent y > 0 and x >= 0, as GLSL defines it: exp2(y * log2(x)).
 // Written out here so that x -> 0 (log2 -> -inf, result -> 0) stays finite in the bound.
 inline GlslFloat pow(GlslFloat x, GlslFloat y) {
@@ -246,16 +267,7 @@ inline GlslFloat pow(GlslFloat x, GlslFloat y) {
   };
   const double v = f(x.value);
   const double prop = propagateMonotone(f, x.value, x.bound, 0.0);
-  double spec = kFltMin;
-  if (x.value > 0.0) {
-    const double l = std::log2(x.value);
-    const double log_err = (x.value >= 0.5 && x.value <= 2.0) ? 0x1p-21 : ulps(3.0, std::abs(l));
-    const double m = y.value * l;
-    const double m_err = std::abs(y.value) * log_err + kUnitRoundoff * std::abs(m);
-    // exp2 near m: relative error ln2 * m_err from its argument, plus its own 3 + 2|m| ULP.
-    spec += scaleBound(std::expm1(std::log(2.0) * m_err) + ulps(3.0 + 2.0 * std::abs(m), 1.0),
-                       v + prop);
-  }
+  const double spec = powSpecification(x.value, y.value, v, prop);
   return GlslFloat::withBound(v, prop + spec, propagateBias(f, x, 0.0) + spec);
 }
 

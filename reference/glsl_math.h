@@ -56,6 +56,13 @@ inline double valueOf(GlslFloat x) { return x.value; }
 inline double boundOf(double) { return 0.0; }
 inline double boundOf(GlslFloat x) { return x.bound; }
 
+// `a` where `c` holds, else `b`: a branch on a comparison of values, written so that it holds lane
+// by lane for GlslFloatLanes (whose comparisons give a mask and which has its own select).
+template <class T>
+T select(bool c, const T& a, const T& b) {
+  return c ? a : b;
+}
+
 // clamp(x, lo, hi) = min(max(x, lo), hi)  (§8.3)
 template <class T>
 PBRCHECK_HOT T clamp(T x, T lo, T hi) {

@@ -33,8 +33,6 @@ template <class T>
 T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
   if (model.falloff == LightFalloff::kDirectional)
     return deviated(T(1.0), model, &TermDeviations::attenuation);
-  if (model.light_cutoff && valueOf(distance) >= valueOf(range))
-    return deviated(T(0.0), model, &TermDeviations::attenuation);
   const auto form = [&](bool pows, bool reciprocal) {
     const T d2 =
         max(pows ? pow(distance, T(2.0)) : distance * distance, T(model.light_distance_floor));
@@ -48,7 +46,9 @@ T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
   };
   const T A = anyForm([&] { return form(false, false); }, [&] { return form(true, false); },
                       [&] { return form(false, true); }, [&] { return form(true, true); });
-  return deviated(A, model, &TermDeviations::attenuation);
+  if (!model.light_cutoff) return deviated(A, model, &TermDeviations::attenuation);
+  return select(distance >= range, deviated(T(0.0), model, &TermDeviations::attenuation),
+                deviated(A, model, &TermDeviations::attenuation));
 }
 
 // Radiance reflected towards V by the surface at P with normal N, lit by one point light.

@@ -1,0 +1,245 @@
+// The reference of each BRDF row (check/brdf_terms.h), written once for any bounded scalar T:
+// GlslFloat, one configuration, or GlslFloatLanes (reference/glsl_float_lanes.h), several
+// configurations in SIMD lanes, bit for bit the same per lane. A row reads its inputs (the sample's
+// floats, exact, and the GPU's intermediates from its record) and, for a row that says so
+// (BrdfTerm::reads_own_values), its own GPU values `own`; it writes its components to `r`.
+#pragma once
+
+#include <glm/vec4.hpp>
+
+#include <array>
+#include <cmath>
+#include <string_view>
+#include <utility>
+
+#include "check/brdf_sample.h"
+#include "reference/brdf_model.h"
+#include "reference/cook_torrance.h"
+#include "reference/fresnel.h"
+#include "reference/glsl_float.h"
+#include "reference/point_light.h"
+#include "reference/scene_vectors.h"
+
+namespace pbrcheck::check {
+
+// What the GPU computed on the way to the terms, read back from its record (the rows
+// computeSceneVectors, computeF0 and pointLightAttenuation): each term is compared on these, its
+// own inputs, so that a row's error is its own arithmetic.
+template <class T>
+struct GpuIntermediatesOf {
+  ref::SceneVectors<T> sv;  // N, V, L exact; H, R and the dot products the GPU's
+  ref::Vec3<T> f0;
+  T distance, attenuation;
+  ref::Vec3<T> light_in;
+};
+
+// Everything a row's reference may read, for one configuration (or one per lane).
+template <class T>
+struct TermInputsOf {
+  const BrdfSample* sample = nullptr;  // the first lane's
+  ref::Vec3<T> N, V, L, P;             // the sample's floats, exact
+  ref::MatProps<T> mat;
+  ref::PointLight<T> light;
+  GpuIntermediatesOf<T> gpu;
+  const ref::BrdfModel* model = nullptr;
+};
+
+// Where the intermediates lie in a record (BrdfTermLayout's first slots of their rows).
+struct IntermediateSlots {
+  int vectors = 0, f0 = 0, light = 0;
+};
+
+namespace lanes_of {
+
+template <class T>
+using GlslFloatArray = std::array<ref::GlslFloat, T::kLanes>;
+
+// Lane j of T from the configuration's GlslFloat `g(j)`.
+template <class T, class F>
+T gather(F g) {
+  GlslFloatArray<T> a;
+  for (size_t j = 0; j < T::kLanes; ++j) a[j] = g(j);
+  return T::fromLanes(a.data());
+}
+
+}  // namespace lanes_of
+
+template <class T>
+ref::Vec3<T> gatherVec3(const ref::Vec3<ref::GlslFloat>* v) {
+  return {lanes_of::gather<T>([&](size_t j) { return v[j].x; }),
+          lanes_of::gather<T>([&](size_t j) { return v[j].y; }),
+          lanes_of::gather<T>([&](size_t j) { return v[j].z; })};
+}
+
+// The inputs of configurations `s[j]` with GPU records `record[j]`, j < T::kLanes (termInputs of
+// check/brdf_terms.h for one).
+template <class T>
+TermInputsOf<T> termInputsOf(const BrdfSample* const* s, const glm::vec4* const* record,
+                             IntermediateSlots slots, const ref::BrdfModel& model) {
+  using G = ref::GlslFloat;
+  constexpr size_t n = T::kLanes;
+  TermInputsOf<T> in;
+  in.sample = s[0];
+  in.model = &model;
+  ref::Vec3<G> v[n];
+  const auto vec = [&](auto of) {
+    for (size_t j = 0; j < n; ++j) v[j] = of(j);
+    return gatherVec3<T>(v);
+  };
+  const auto scalar = [&](auto of) { return lanes_of::gather<T>(of); };
+  in.N = vec([&](size_t j) { return vec3Of<G>(s[j]->N); });
+  in.V = vec([&](size_t j) { return vec3Of<G>(s[j]->V); });
+  in.L = vec([&](size_t j) { return vec3Of<G>(s[j]->L); });
+  in.P = vec([&](size_t j) { return vec3Of<G>(s[j]->P); });
+  ref::MatProps<G> m[n];
+  ref::PointLight<G> l[n];
+  for (size_t j = 0; j < n; ++j) {
+    m[j] = materialOf<G>(*s[j]);
+    l[j] = lightOf<G>(*s[j]);
+  }
+  in.mat.metalness = scalar([&](size_t j) { return m[j].metalness; });
+  in.mat.ambient_occlusion = scalar([&](size_t j) { return m[j].ambient_occlusion; });
+  in.mat.opacity = scalar([&](size_t j) { return m[j].opacity; });
+  in.mat.roughness = scalar([&](size_t j) { return m[j].roughness; });
+  in.mat.emissive = vec([&](size_t j) { return m[j].emissive; });
+  in.mat.color = vec([&](size_t j) { return m[j].color; });
+  in.light.position = vec([&](size_t j) { return l[j].position; });
+  in.light.color = vec([&](size_t j) { return l[j].color; });
+  in.light.intensity = scalar([&](size_t j) { return l[j].intensity; });
+  in.light.range = scalar([&](size_t j) { return l[j].range; });
+
+  const auto value = [&](int first, int k) {
+    return scalar([&](size_t j) { return G(double(record[j][first + k / 4][k % 4])); });
+  };
+  const auto gpu_vec = [&](int first, int k) {
+    return ref::Vec3<T>{value(first, k), value(first, k + 1), value(first, k + 2)};
+  };
+  GpuIntermediatesOf<T>& g = in.gpu;
+  g.sv.N = in.N;
+  g.sv.V = in.V;
+  g.sv.L = in.L;
+  g.sv.NoL = value(slots.vectors, 0);
+  g.sv.NoV = value(slots.vectors, 1);
+  g.sv.NoH = value(slots.vectors, 2);
+  g.sv.LoH = value(slots.vectors, 3);
+  // The GPU's H is one evaluation of normalize(V + L); a lobe that forms its own is another, within
+  // the bound of the exact H: H carries that bound (its distance to the exact H and the exact H's
+  // own), so that a form reading dot(V, H) for LoH is bounded where H is ill-conditioned.
+  const ref::Vec3<T> exact_H = ref::computeSceneVectors(in.N, in.V, in.L, model).H;
+  g.sv.H = gpu_vec(slots.vectors, 4);
+  for (int k = 0; k < 3; ++k) {
+    using std::abs;
+    T& h = g.sv.H[k];
+    const T& e = exact_H[k];
+    h = T::withBound(h.value, e.bound + abs(h.value - e.value));
+  }
+  g.sv.R = gpu_vec(slots.vectors, 7);
+  g.f0 = gpu_vec(slots.f0, 0);
+  g.distance = value(slots.light, 0);
+  g.attenuation = value(slots.light, 1);
+  g.light_in = gpu_vec(slots.light, 2);
+  return in;
+}
+
+// The rows' references, in check/brdf_terms.cpp's order; each row's comment is there.
+namespace rows {
+
+template <class T>
+void store3(T* out, const ref::Vec3<T>& v) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+}
+
+template <class T>
+void computeSceneVectors(const TermInputsOf<T>& in, const T*, T* r) {
+  const auto sv = ref::computeSceneVectors(in.N, in.V, in.L, *in.model);
+  r[0] = sv.NoL;
+  r[1] = sv.NoV;
+  r[2] = sv.NoH;
+  r[3] = sv.LoH;
+  store3(r + 4, sv.H);
+  store3(r + 7, sv.R);
+}
+template <class T>
+void computeF0(const TermInputsOf<T>& in, const T*, T* r) {
+  store3(r, ref::computeF0(in.mat, *in.model));
+}
+template <class T>
+void computeDiffuseColor(const TermInputsOf<T>& in, const T*, T* r) {
+  store3(r, ref::computeDiffuseColor(in.mat));
+}
+template <class T>
+void D_GGX(const TermInputsOf<T>& in, const T*, T* r) {
+  r[0] = ref::D_GGX(in.gpu.sv.NoH, in.mat.roughness, *in.model);
+}
+template <class T>
+void G_Smith(const TermInputsOf<T>& in, const T*, T* r) {
+  r[0] = ref::G_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
+}
+template <class T>
+void V_Smith(const TermInputsOf<T>& in, const T*, T* r) {
+  r[0] = ref::V_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
+}
+template <class T>
+void F_Schlick(const TermInputsOf<T>& in, const T*, T* r) {
+  store3(r, ref::F_Model(in.gpu.sv.LoH, in.gpu.f0, *in.model));
+}
+// own[3]: the GPU's f90, the Schlick term's input.
+template <class T>
+void F_SchlickF90(const TermInputsOf<T>& in, const T* own, T* r) {
+  store3(r, ref::F_Schlick(in.gpu.sv.LoH, in.gpu.f0, own[3]));
+  r[3] = ref::clamp(ref::dot(in.gpu.f0, ref::splat(T(50.0) * T(0.33))), T(0.0), T(1.0));
+}
+template <class T>
+void specularBRDF(const TermInputsOf<T>& in, const T*, T* r) {
+  store3(r, ref::specularBRDF(in.gpu.sv, in.mat, *in.model));
+}
+template <class T>
+void diffuseBRDF(const TermInputsOf<T>& in, const T*, T* r) {
+  store3(r, ref::diffuseBRDF(in.gpu.sv, in.mat, *in.model));
+}
+template <class T>
+void pointLightAttenuation(const TermInputsOf<T>& in, const T*, T* r) {
+  r[0] = ref::length(in.light.position - in.P);
+  r[1] = ref::pointLightAttenuation(in.gpu.distance, in.light.range, *in.model);
+  store3(r + 2, in.light.color * (in.light.intensity * in.gpu.attenuation));
+}
+template <class T>
+void computeDirect(const TermInputsOf<T>& in, const T*, T* r) {
+  store3(r, ref::computeDirect(in.gpu.sv, in.mat, in.gpu.light_in, *in.model));
+}
+template <class T>
+void shadePointLight(const TermInputsOf<T>& in, const T*, T* r) {
+  store3(r, ref::shadePointLight(in.P, in.N, in.V, in.mat, in.light, *in.model));
+}
+
+}  // namespace rows
+
+template <class T>
+using RowReference = void (*)(const TermInputsOf<T>& in, const T* own, T* values);
+
+// The reference of the row named `row` (BrdfTerm::name); null for a name that is no row.
+template <class T>
+RowReference<T> rowReference(std::string_view row) {
+  static constexpr std::pair<std::string_view, RowReference<T>> kRows[] = {
+      {"computeSceneVectors", &rows::computeSceneVectors<T>},
+      {"computeF0", &rows::computeF0<T>},
+      {"computeDiffuseColor", &rows::computeDiffuseColor<T>},
+      {"D_GGX", &rows::D_GGX<T>},
+      {"G_Smith", &rows::G_Smith<T>},
+      {"V_Smith", &rows::V_Smith<T>},
+      {"F_Schlick", &rows::F_Schlick<T>},
+      {"F_Schlick(f90)", &rows::F_SchlickF90<T>},
+      {"specularBRDF", &rows::specularBRDF<T>},
+      {"diffuseBRDF", &rows::diffuseBRDF<T>},
+      {"pointLightAttenuation", &rows::pointLightAttenuation<T>},
+      {"computeDirect", &rows::computeDirect<T>},
+      {"shadePointLight", &rows::shadePointLight<T>},
+  };
+  for (const auto& [name, f] : kRows)
+    if (name == row) return f;
+  return nullptr;
+}
+
+}  // namespace pbrcheck::check

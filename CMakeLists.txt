@@ -115,8 +115,20 @@ pbrcheck_library(pbrcheck_check check/stage.cpp check/result.cpp check/mutant.cp
                  check/dfg_oracles.cpp check/ibl_stage.cpp check/chi2.cpp check/frame_check.cpp
                  check/frame_stage.cpp check/bake_stage.cpp check/validate.cpp
                  check/brdf_mapping.cpp check/brdf_glue.cpp check/exact_sum.cpp check/shard.cpp
-                 check/merge.cpp)
+                 check/merge.cpp check/reference_block.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
+# The bounded reference in SIMD lanes (xsimd): its one file compiled for AVX2 and without -mfma,
+# so that no product and sum is fused and every lane is bit for bit the scalar reference; called
+# only where the CPU reports AVX2 (check/reference_block.cpp).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  find_package(xsimd REQUIRED)
+  target_sources(pbrcheck_check PRIVATE check/reference_lanes.cpp)
+  set_source_files_properties(check/reference_lanes.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  # Its headers only: Debian's xsimd target names an xtl it does not depend on (xsimd 8 needs none).
+  get_target_property(PBRCHECK_XSIMD_INCLUDE xsimd INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(pbrcheck_check SYSTEM PRIVATE ${PBRCHECK_XSIMD_INCLUDE})
+  target_compile_definitions(pbrcheck_check PRIVATE PBRCHECK_REFERENCE_LANES=1)
+endif()
 target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_ibl
                       pbrcheck_render TBB::tbb)
 

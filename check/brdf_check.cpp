@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "check/reference_block.h"
 #include "check/robustness.h"
 #include "check/sweep.h"
 #include "gpu/gl_faults.h"
@@ -26,6 +27,7 @@ constexpr const char* kBrdfInclude = "brdf/brdf.glsl";
 constexpr const char* kStoresInclude = "check/kernels/brdf_term_stores.glsl";
 constexpr GLuint kWorkgroupSize = 64;  // local_size_x of brdf_terms.comp
 constexpr int kMaxComponents = 16;
+constexpr int kMaxValues = 64;  // of one configuration, every row's components
 
 // `brdf` with its includes resolved, as the kernel sees it.
 std::string resolvedText(const BrdfUnderTest& brdf) {
@@ -113,47 +115,80 @@ void compareAround(int64_t i, BrdfTermInputs in, const glm::vec4* record,
       addRow(i, t, layout, gpu, ref, acc[t]);
 }
 
-// The rows of configuration i without approximations: each from the cache `reuse` where its
-// inputs are the recorded ones (check/brdf_reference_cache.h), otherwise evaluated (and kept in
-// `record_into`); the inputs are only formed where a row is evaluated.
-void compareExact(int64_t i, const BrdfSample& s, const glm::vec4* record,
-                  const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                  const ReferenceReuse& cache, std::vector<TermAccumulator>& acc) {
-  float gpu[kMaxComponents];
-  G ref[kMaxComponents];
-  std::optional<BrdfTermInputs> in;
-  if (cache.record_into) cache.record_into->storeRecord(i, record);
-  for (size_t t = 0; t < layout.terms.size(); ++t) {
-    if (t < cache.unchanged.size() && cache.unchanged[t]) continue;  // the cache's row
-    if (cache.reuse && cache.reuse->sameInputs(i, t, record)) {
-      if (!cache.reuse->compared(i, t)) continue;
-      const glm::vec4* slots = record + layout.first_slot[t];
-      for (size_t k = 0; k < layout.terms[t]->components.size(); ++k) gpu[k] = slots[k / 4][k % 4];
-      addRow(i, t, layout, gpu, cache.reuse->values(i, t), acc[t]);
-      continue;
-    }
-    if (!in) in = termInputs(s, record, layout, model);
-    const bool compared = evaluateRow(t, *in, record, layout, gpu, ref);
-    if (compared) addRow(i, t, layout, gpu, ref, acc[t]);
-    if (cache.record_into) cache.record_into->storeRow(i, t, compared, gpu, ref);
-  }
+void setProfileContext(const BrdfSample& s, std::vector<TermAccumulator>& acc) {
+  const double NoV = std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
+  for (auto& a : acc) a.setProfileContext(s.color_roughness.w, NoV);
 }
 
-void compareSample(int64_t i, const BrdfSample& s, const glm::vec4* record,
-                   const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                   const ApproximatedRows& approximated, const ReferenceReuse& cache,
-                   std::vector<TermAccumulator>& acc) {
+// Configuration i of a shader with approximated rows, around them (compareAround).
+void compareApproximated(int64_t i, const BrdfSample& s, const glm::vec4* record,
+                         const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                         const ApproximatedRows& approximated, std::vector<TermAccumulator>& acc) {
   if (singularityOf(s, model) != Singularity::kNone) {
     checkRobustness(i, record, layout, acc.back());
     return;
   }
-  const double NoV = std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
-  for (auto& a : acc) a.setProfileContext(s.color_roughness.w, NoV);
-  if (approximated.empty())
-    compareExact(i, s, record, layout, model, cache, acc);
-  else
-    compareAround(i, termInputs(s, record, layout, model), record, layout, model, approximated,
-                  acc);
+  setProfileContext(s, acc);
+  compareAround(i, termInputs(s, record, layout, model), record, layout, model, approximated, acc);
+}
+
+// The rows of configurations [first, first + n) (n <= kReferenceBlock, samples s and records at
+// `record` with `stride` vec4s each) without approximations. A row's values are the cache
+// `reuse`'s where its inputs are the recorded ones (check/brdf_reference_cache.h); the others are
+// evaluated for the whole block at once (check/reference_block.h) and kept in `record_into`. Each
+// accumulator takes its configurations in order, as one after another would give them.
+void compareExactBlock(int64_t first, const BrdfSample* s, const glm::vec4* record, size_t stride,
+                       int n, const BrdfTermLayout& layout, const BlockValueLayout& where,
+                       const ref::BrdfModel& model, const ReferenceReuse& cache,
+                       std::vector<TermAccumulator>& acc) {
+  const size_t rows = layout.terms.size();
+  const BrdfSample* samples[kReferenceBlock];
+  const glm::vec4* records[kReferenceBlock];
+  bool regular[kReferenceBlock];
+  std::vector<bool> evaluate(rows, false), reused(rows * kReferenceBlock, false);
+  for (int j = 0; j < n; ++j) {
+    const int64_t i = first + j;
+    samples[j] = s + j;
+    records[j] = record + static_cast<size_t>(j) * stride;
+    regular[j] = singularityOf(*samples[j], model) == Singularity::kNone;
+    if (!regular[j]) continue;
+    for (size_t t = 0; t < rows; ++t) {
+      if (t < cache.unchanged.size() && cache.unchanged[t]) continue;  // the cache's row
+      const bool from_cache = cache.reuse && cache.reuse->sameInputs(i, t, records[j]);
+      reused[static_cast<size_t>(j) * rows + t] = from_cache;
+      if (!from_cache) evaluate[t] = true;
+    }
+  }
+  G values[kReferenceBlock * kMaxValues];
+  if (std::find(evaluate.begin(), evaluate.end(), true) != evaluate.end())
+    referenceBlock(samples, records, n, regular, layout, model, evaluate, where, values);
+  float gpu[kMaxComponents];
+  for (int j = 0; j < n; ++j) {
+    const int64_t i = first + j;
+    if (!regular[j]) {
+      checkRobustness(i, records[j], layout, acc.back());
+      continue;
+    }
+    setProfileContext(*samples[j], acc);
+    if (cache.record_into) cache.record_into->storeRecord(i, records[j]);
+    const bool lit = records[j][layout.vectors_slot][0] > 0.0f;  // the GPU's NoL
+    for (size_t t = 0; t < rows; ++t) {
+      if (t < cache.unchanged.size() && cache.unchanged[t]) continue;
+      const BrdfTerm& term = *layout.terms[t];
+      const glm::vec4* slots = records[j] + layout.first_slot[t];
+      for (size_t k = 0; k < term.components.size(); ++k) gpu[k] = slots[k / 4][k % 4];
+      if (reused[static_cast<size_t>(j) * rows + t]) {
+        if (cache.reuse->compared(i, t))
+          addRow(i, t, layout, gpu, cache.reuse->values(i, t), acc[t]);
+        continue;
+      }
+      // A BRDF lobe is compared on its domain only, where the GPU's NoL > 0.
+      const bool compared = !term.brdf_domain || lit;
+      const G* ref = values + static_cast<size_t>(j) * where.per_configuration + where.first[t];
+      if (compared) addRow(i, t, layout, gpu, ref, acc[t]);
+      if (cache.record_into) cache.record_into->storeRow(i, t, compared, gpu, ref);
+    }
+  }
 }
 
 // The sweep's samples [first, first + n): the cache's where it keeps them (a pure function of the
@@ -241,7 +276,10 @@ BrdfComparer::BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& m
       approximations_(std::move(approximations)),
       approximated_(layout_, approximations_),
       cache_(approximations_.empty() ? cache : ReferenceReuse{}),
-      total_(accumulatorsOf(layout_, approximated_)) {
+      total_(accumulatorsOf(layout_, approximated_)),
+      values_(layout_) {
+  if (values_.per_configuration > static_cast<size_t>(kMaxValues))
+    throw std::logic_error("BrdfComparer: a record of over 64 values");
   if (cache_.reuse && !cache_.reuse->sameLayout(layout_)) cache_.reuse = nullptr;
   if (cache_.record_into && !cache_.record_into->sameLayout(layout_))
     throw std::invalid_argument("BrdfComparer: a reference cache of another layout");
@@ -250,12 +288,23 @@ BrdfComparer::BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& m
 void BrdfComparer::add(int64_t first, const std::vector<BrdfSample>& samples,
                        const std::vector<glm::vec4>& records) {
   const size_t stride = static_cast<size_t>(layout_.slots);
-  accumulateInOrder(total_, static_cast<int64_t>(samples.size()), kBrdfChunk,
-                    [&](int64_t k, std::vector<TermAccumulator>& acc) {
-                      const auto u = static_cast<size_t>(k);
-                      compareSample(first + k, samples[u], &records[u * stride], layout_, model_,
-                                    approximated_, cache_, acc);
-                    });
+  const auto count = static_cast<int64_t>(samples.size());
+  if (!approximated_.empty()) {
+    accumulateInOrder(total_, count, kBrdfChunk, [&](int64_t k, std::vector<TermAccumulator>& acc) {
+      const auto u = static_cast<size_t>(k);
+      compareApproximated(first + k, samples[u], &records[u * stride], layout_, model_,
+                          approximated_, acc);
+    });
+    return;
+  }
+  static_assert(kBrdfChunk % kReferenceBlock == 0);  // a block never spans two chunks
+  accumulateInOrder(total_, count, kBrdfChunk, [&](int64_t k, std::vector<TermAccumulator>& acc) {
+    if (k % kReferenceBlock != 0) return;  // the block that begins before k took k
+    const auto u = static_cast<size_t>(k);
+    const int n = static_cast<int>(std::min<int64_t>(kReferenceBlock, count - k));
+    compareExactBlock(first + k, &samples[u], &records[u * stride], stride, n, layout_, values_,
+                      model_, cache_, acc);
+  });
 }
 
 std::vector<TermStats> BrdfComparer::finish() const {

@@ -12,6 +12,7 @@
 #include "check/approximations.h"
 #include "check/brdf_reference_cache.h"
 #include "check/brdf_terms.h"
+#include "check/reference_block.h"
 #include "check/shard.h"
 #include "check/stage.h"
 #include "check/sweep.h"
@@ -81,6 +82,7 @@ class BrdfComparer {
   ApproximatedRows approximated_;  // points into approximations_
   ReferenceReuse cache_;
   std::vector<TermAccumulator> total_;
+  BlockValueLayout values_;
 };
 
 struct BrdfCheckOptions {

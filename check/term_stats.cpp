@@ -77,19 +77,23 @@ void TermAccumulator::setProfileContext(double roughness, double NoV) {
   NoV_bin_ = profileBin(NoV);
 }
 
-void TermAccumulator::addToBias(double gpu, ref::GlslFloat r) {
+void TermAccumulator::addToBias(double gpu, const ref::GlslFloat& r) {
   if (!s_.bias.checked) return;  // the IBL and frame rows: no work for a statistic not kept
   // Every operation allows kRoundingBias: no value's bias bound is below it.
   const double beta = std::max(r.bias / std::abs(r.value), ref::kRoundingBias);
-  if (!(std::abs(r.value) >= kRelativeErrorFloor && beta <= kBiasConditionLimit)) return;
+  const bool kept = std::abs(r.value) >= kRelativeErrorFloor && beta <= kBiasConditionLimit;
   const double e = (gpu - r.value) / r.value, w = 1.0 / beta;
-  ++bias_values_;
-  added_[kW] += w;
-  added_[kWE] += w * e;
-  added_[kW2] += w * w;
-  added_[kW2E] += w * w * e;
-  added_[kW2E2] += w * w * e * e;
-  added_[kWBeta] += w * beta;
+  // A value left out adds -0.0, the exact identity of +: x + -0.0 is x, bit for bit, for every x
+  // (+0.0 and -0.0 too), so the sums are those of the kept values alone, without a branch that
+  // the data would mispredict.
+  const auto kept_or_none = [kept](double x) { return kept ? x : -0.0; };
+  bias_values_ += kept ? 1 : 0;
+  added_[kW] += kept_or_none(w);
+  added_[kWE] += kept_or_none(w * e);
+  added_[kW2] += kept_or_none(w * w);
+  added_[kW2E] += kept_or_none(w * w * e);
+  added_[kW2E2] += kept_or_none(w * w * e * e);
+  added_[kWBeta] += kept_or_none(w * beta);
 }
 
 double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {

@@ -131,7 +131,7 @@ class TermAccumulator {
   static TermAccumulator resumed(const TermStats& stats, const AccumulatorState& state);
 
  private:
-  void addToBias(double gpu, ref::GlslFloat r);
+  void addToBias(double gpu, const ref::GlslFloat& r);
 
   TermStats s_;
   int64_t samples_ = 0;  // distinct configurations added (they arrive in order)

@@ -63,7 +63,11 @@ struct GlslFloatLanes {
     value.store_aligned(v);
     bound.store_aligned(b);
     bias.store_aligned(s);
-    for (size_t j = 0; j < kLanes; ++j) g[j] = {v[j], b[j], s[j]};
+    for (size_t j = 0; j < kLanes; ++j) {
+      g[j].value = v[j];
+      g[j].bound = b[j];
+      g[j].bias = s[j];
+    }
   }
 };
 

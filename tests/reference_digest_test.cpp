@@ -17,6 +17,7 @@
 
 #include "check/brdf_check.h"
 #include "check/brdf_reference_cache.h"
+#include "check/reference_block.h"
 #include "check/robustness.h"
 #include "check/sweep.h"
 #include "gpu/shader_library.h"
@@ -104,6 +105,55 @@ std::string hex(uint64_t h) {
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+// Every row's values in SIMD lanes are the one-configuration reference's, bit for bit; the first
+// that is not is named. (Where this CPU has no lanes, both sides are the scalar reference.)
+void expectLanesAreScalar(const ref::BrdfModel& model, int64_t count) {
+  const BrdfTermLayout layout = shippedLayout();
+  const auto samples = generateSamples(defaultSweep(), 0, count);
+  const auto records = syntheticRecords(samples, layout, model);
+  const BlockValueLayout where(layout);
+  const std::vector<bool> all(layout.terms.size(), true);
+  const auto slots = static_cast<size_t>(layout.slots);
+  int mismatches = 0;
+  for (int64_t first = 0; first < count; first += kReferenceBlock) {
+    const int n = static_cast<int>(std::min<int64_t>(kReferenceBlock, count - first));
+    const BrdfSample* s[kReferenceBlock];
+    const glm::vec4* r[kReferenceBlock];
+    bool regular[kReferenceBlock];
+    for (int j = 0; j < n; ++j) {
+      s[j] = &samples[static_cast<size_t>(first + j)];
+      r[j] = &records[static_cast<size_t>(first + j) * slots];
+      regular[j] = singularityOf(*s[j], model) == Singularity::kNone;
+    }
+    std::vector<G> lanes(kReferenceBlock * where.per_configuration);
+    std::vector<G> scalar(lanes.size());
+    const bool had = setReferenceInLanes(true);
+    referenceBlock(s, r, n, regular, layout, model, all, where, lanes.data());
+    setReferenceInLanes(false);
+    referenceBlock(s, r, n, regular, layout, model, all, where, scalar.data());
+    setReferenceInLanes(had);
+    for (int j = 0; j < n; ++j) {
+      if (!regular[j]) continue;
+      for (size_t t = 0; t < layout.terms.size(); ++t)
+        for (size_t k = 0; k < layout.terms[t]->components.size(); ++k) {
+          const size_t at = static_cast<size_t>(j) * where.per_configuration + where.first[t] + k;
+          if (std::memcmp(&lanes[at], &scalar[at], sizeof(G)) == 0) continue;
+          if (++mismatches <= 5)
+            ADD_FAILURE() << layout.terms[t]->name << "[" << k << "] of configuration "
+                          << first + j << ": lanes " << lanes[at].value << " +- "
+                          << lanes[at].bound << " (bias " << lanes[at].bias << "), scalar "
+                          << scalar[at].value << " +- " << scalar[at].bound << " (bias "
+                          << scalar[at].bias << ")";
+        }
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(ReferenceLanes, AreTheScalarReferenceBitForBit) {
+  expectLanesAreScalar(ref::BrdfModel{}, 20000);
 }
 
 TEST(ReferenceDigest, TheShippedModelOverTheDefaultSweepIsTheRecordedOne) {

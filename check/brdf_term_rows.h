@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string_view>
 #include <utility>
 
@@ -33,6 +34,18 @@ struct GpuIntermediatesOf {
   ref::Vec3<T> light_in;
 };
 
+// What several rows of one evaluation form alike, kept by the first and read by the others (the
+// same function of the same inputs, so the same bits): the exact scene vectors of N, V, L
+// (termInputsOf forms them for H's bound; the row computeSceneVectors is they), and the lobes on
+// the GPU's scene vectors (the rows specularBRDF and diffuseBRDF; computeDirect lights them).
+// Only for an evaluation of the rows under one model: not around approximations, whose model
+// changes between rows.
+template <class T>
+struct SharedTerms {
+  std::optional<ref::SceneVectors<T>> exact_sv;
+  std::optional<ref::Vec3<T>> specular, diffuse;
+};
+
 // Everything a row's reference may read, for one configuration (or one per lane).
 template <class T>
 struct TermInputsOf {
@@ -42,6 +55,7 @@ struct TermInputsOf {
   ref::PointLight<T> light;
   GpuIntermediatesOf<T> gpu;
   const ref::BrdfModel* model = nullptr;
+  SharedTerms<T>* shared = nullptr;  // none: every row forms its own
 };
 
 // Where the intermediates lie in a record (BrdfTermLayout's first slots of their rows).
@@ -75,7 +89,8 @@ ref::Vec3<T> gatherVec3(const ref::Vec3<ref::GlslFloat>* v) {
 // check/brdf_terms.h for one).
 template <class T>
 TermInputsOf<T> termInputsOf(const BrdfSample* const* s, const glm::vec4* const* record,
-                             IntermediateSlots slots, const ref::BrdfModel& model) {
+                             IntermediateSlots slots, const ref::BrdfModel& model,
+                             SharedTerms<T>* shared = nullptr) {
   using G = ref::GlslFloat;
   constexpr size_t n = T::kLanes;
   TermInputsOf<T> in;
@@ -125,7 +140,10 @@ TermInputsOf<T> termInputsOf(const BrdfSample* const* s, const glm::vec4* const*
   // The GPU's H is one evaluation of normalize(V + L); a lobe that forms its own is another, within
   // the bound of the exact H: H carries that bound (its distance to the exact H and the exact H's
   // own), so that a form reading dot(V, H) for LoH is bounded where H is ill-conditioned.
-  const ref::Vec3<T> exact_H = ref::computeSceneVectors(in.N, in.V, in.L, model).H;
+  const ref::SceneVectors<T> exact = ref::computeSceneVectors(in.N, in.V, in.L, model);
+  const ref::Vec3<T>& exact_H = exact.H;
+  in.shared = shared;
+  if (shared) shared->exact_sv = exact;
   g.sv.H = gpu_vec(slots.vectors, 4);
   for (int k = 0; k < 3; ++k) {
     using std::abs;
@@ -151,9 +169,19 @@ void store3(T* out, const ref::Vec3<T>& v) {
   out[2] = v.z;
 }
 
+// `f()`, or the value `shared` holds of it (and then holds), where the evaluation shares.
+template <class T, class V, class F>
+V sharedOr(const TermInputsOf<T>& in, std::optional<V> SharedTerms<T>::*shared, F f) {
+  if (!in.shared) return f();
+  std::optional<V>& kept = in.shared->*shared;
+  if (!kept) kept = f();
+  return *kept;
+}
+
 template <class T>
 void computeSceneVectors(const TermInputsOf<T>& in, const T*, T* r) {
-  const auto sv = ref::computeSceneVectors(in.N, in.V, in.L, *in.model);
+  const auto sv = sharedOr(in, &SharedTerms<T>::exact_sv,
+                           [&] { return ref::computeSceneVectors(in.N, in.V, in.L, *in.model); });
   r[0] = sv.NoL;
   r[1] = sv.NoV;
   r[2] = sv.NoH;
@@ -192,12 +220,23 @@ void F_SchlickF90(const TermInputsOf<T>& in, const T* own, T* r) {
   r[3] = ref::clamp(ref::dot(in.gpu.f0, ref::splat(T(50.0) * T(0.33))), T(0.0), T(1.0));
 }
 template <class T>
+ref::Vec3<T> specularLobe(const TermInputsOf<T>& in) {
+  return sharedOr(in, &SharedTerms<T>::specular,
+                  [&] { return ref::specularBRDF(in.gpu.sv, in.mat, *in.model); });
+}
+template <class T>
+ref::Vec3<T> diffuseLobe(const TermInputsOf<T>& in) {
+  return sharedOr(in, &SharedTerms<T>::diffuse,
+                  [&] { return ref::diffuseBRDF(in.gpu.sv, in.mat, *in.model); });
+}
+
+template <class T>
 void specularBRDF(const TermInputsOf<T>& in, const T*, T* r) {
-  store3(r, ref::specularBRDF(in.gpu.sv, in.mat, *in.model));
+  store3(r, specularLobe(in));
 }
 template <class T>
 void diffuseBRDF(const TermInputsOf<T>& in, const T*, T* r) {
-  store3(r, ref::diffuseBRDF(in.gpu.sv, in.mat, *in.model));
+  store3(r, diffuseLobe(in));
 }
 template <class T>
 void pointLightAttenuation(const TermInputsOf<T>& in, const T*, T* r) {
@@ -207,7 +246,7 @@ void pointLightAttenuation(const TermInputsOf<T>& in, const T*, T* r) {
 }
 template <class T>
 void computeDirect(const TermInputsOf<T>& in, const T*, T* r) {
-  store3(r, ref::computeDirect(in.gpu.sv, in.mat, in.gpu.light_in, *in.model));
+  store3(r, ref::computeDirect(diffuseLobe(in), specularLobe(in), in.gpu.sv, in.gpu.light_in));
 }
 template <class T>
 void shadePointLight(const TermInputsOf<T>& in, const T*, T* r) {

@@ -52,7 +52,9 @@ void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, 
   }
   for (int j = 0; j < n; ++j) {
     if (!regular[j]) continue;
-    const BrdfTermInputs in = termInputs(*s[j], record[j], layout, model);
+    SharedTerms<G> shared;
+    const BrdfTermInputs in =
+        termInputsOf<G>(&s[j], &record[j], layout.intermediates(), model, &shared);
     for (size_t t = 0; t < layout.terms.size(); ++t) {
       if (!evaluate[t]) continue;
       const float* own = &record[j][layout.first_slot[t]][0];

@@ -35,8 +35,9 @@ void referenceBlockInLanes(const BrdfSample* const* s, const glm::vec4* const* r
     lane_sample[j] = s[std::min(j, n - 1)];
     lane_record[j] = record[std::min(j, n - 1)];
   }
+  SharedTerms<L> shared;
   const TermInputsOf<L> in =
-      termInputsOf<L>(lane_sample, lane_record, layout.intermediates(), model);
+      termInputsOf<L>(lane_sample, lane_record, layout.intermediates(), model, &shared);
   for (size_t t = 0; t < layout.terms.size(); ++t) {
     if (!evaluate[t]) continue;
     const BrdfTerm& term = *layout.terms[t];

@@ -53,11 +53,10 @@ Vec3<T> diffuseBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const Brd
 
 // Reflected radiance L_o = (f_d + f_s) E_l NoL for incident light E_l (the light's colour times
 // its intensity and attenuation at the shaded point).
+// The reflected radiance of the lobes f_d and f_s (diffuseBRDF, specularBRDF) lit by lightIn.
 template <class T>
-Vec3<T> computeDirect(const SceneVectors<T>& sv, const MatProps<T>& mat, const Vec3<T>& lightIn,
-                      const BrdfModel& model) {
-  const Vec3<T> fd = diffuseBRDF(sv, mat, model);
-  const Vec3<T> fs = specularBRDF(sv, mat, model);
+Vec3<T> computeDirect(const Vec3<T>& fd, const Vec3<T>& fs, const SceneVectors<T>& sv,
+                      const Vec3<T>& lightIn) {
   // Forms: (f_d + f_s) E NoL grouped either way, or the lobes lit separately and summed (as the
   // glTF Sample Viewer accumulates f_diffuse and f_specular).
   return anyForm([&] { return (fd + fs) * lightIn * sv.NoL; },
@@ -66,6 +65,12 @@ Vec3<T> computeDirect(const SceneVectors<T>& sv, const MatProps<T>& mat, const V
                    const Vec3<T> E = lightIn * sv.NoL;
                    return fd * E + fs * E;
                  });
+}
+
+template <class T>
+Vec3<T> computeDirect(const SceneVectors<T>& sv, const MatProps<T>& mat, const Vec3<T>& lightIn,
+                      const BrdfModel& model) {
+  return computeDirect(diffuseBRDF(sv, mat, model), specularBRDF(sv, mat, model), sv, lightIn);
 }
 
 }  // namespace pbrcheck::ref

@@ -4,7 +4,6 @@
 #include <regex>
 #include <stdexcept>
 
-
 namespace pbrcheck::check {
 namespace {
 
@@ -45,11 +44,20 @@ std::vector<BrdfTerm> makeTerms() {
                "o[2] = vec4(t.sv.R.yz, 0.0, 0.0);",
                {}});
   t.back().reads = {false, false, false};  // the configuration alone
-  t.push_back({"computeF0", kRgb, function("vec3 computeF0(MatProps mat)"), false, false,
-               "o[0].xyz = t.f0;", {}});
+  t.push_back({"computeF0",
+               kRgb,
+               function("vec3 computeF0(MatProps mat)"),
+               false,
+               false,
+               "o[0].xyz = t.f0;",
+               {}});
   t.back().reads = {false, false, false};  // the configuration alone
-  t.push_back({"computeDiffuseColor", kRgb, function("vec3 computeDiffuseColor(MatProps mat)"),
-               false, false, "o[0].xyz = computeDiffuseColor(t.mat);",
+  t.push_back({"computeDiffuseColor",
+               kRgb,
+               function("vec3 computeDiffuseColor(MatProps mat)"),
+               false,
+               false,
+               "o[0].xyz = computeDiffuseColor(t.mat);",
                {}});
   t.back().reads = {false, false, false};  // the configuration alone
   t.push_back({"D_GGX",
@@ -79,7 +87,11 @@ std::vector<BrdfTerm> makeTerms() {
                "o[0].x = V_Smith(t.sv.NoV, t.sv.NoL, t.mat.roughness);",
                {}});
   t.back().reads = {true, false, false};
-  t.push_back({"F_Schlick", kRgb, function("vec3 F_Schlick(float LoH, vec3 f0)"), false, false,
+  t.push_back({"F_Schlick",
+               kRgb,
+               function("vec3 F_Schlick(float LoH, vec3 f0)"),
+               false,
+               false,
                "o[0].xyz = F_Schlick(t.sv.LoH, t.f0);",
                {}});
   t.back().reads = {true, true, false};
@@ -100,12 +112,20 @@ std::vector<BrdfTerm> makeTerms() {
   // The BRDF terms are compared on their domain, NoL > 0: below the horizon a shader may return
   // anything for f (Filament's D V F form does not vanish there), since only f NoL = 0 is seen,
   // and that the radiance row checks.
-  t.push_back({"specularBRDF", kRgb, function("vec3 specularBRDF(SceneVectors sv, MatProps mat)"),
-               false, true, "o[0].xyz = specularBRDF(t.sv, t.mat);",
+  t.push_back({"specularBRDF",
+               kRgb,
+               function("vec3 specularBRDF(SceneVectors sv, MatProps mat)"),
+               false,
+               true,
+               "o[0].xyz = specularBRDF(t.sv, t.mat);",
                {}});
   t.back().reads = {true, false, false};
-  t.push_back({"diffuseBRDF", kRgb, function("vec3 diffuseBRDF(SceneVectors sv, MatProps mat)"),
-               false, true, "o[0].xyz = diffuseBRDF(t.sv, t.mat);",
+  t.push_back({"diffuseBRDF",
+               kRgb,
+               function("vec3 diffuseBRDF(SceneVectors sv, MatProps mat)"),
+               false,
+               true,
+               "o[0].xyz = diffuseBRDF(t.sv, t.mat);",
                {}});
   t.back().reads = {true, false, false};  // its domain; Burley's lobe
   t.push_back({"pointLightAttenuation",
@@ -119,16 +139,22 @@ std::vector<BrdfTerm> makeTerms() {
   t.back().reads = {false, false, true};  // its own distance and attenuation
   // computeDirect on the GPU's own scene vectors and incident light: well-conditioned even where
   // the end-to-end radiance is not (a light within float error of the horizon).
-  t.push_back({"computeDirect", kRgb,
-               function("vec3 computeDirect(SceneVectors sv, MatProps mat, vec3 lightIn)"), false,
-               false, "o[0].xyz = computeDirect(t.sv, t.mat, t.lightIn);",
+  t.push_back({"computeDirect",
+               kRgb,
+               function("vec3 computeDirect(SceneVectors sv, MatProps mat, vec3 lightIn)"),
+               false,
+               false,
+               "o[0].xyz = computeDirect(t.sv, t.mat, t.lightIn);",
                {}});
   t.back().reads = {true, false, true};
   // End to end, from the raw sample.
   t.push_back(
-      {"shadePointLight", kRgb,
+      {"shadePointLight",
+       kRgb,
        function("vec3 shadePointLight(vec3 P, vec3 N, vec3 V, MatProps mat, PointLight light)"),
-       false, false, "o[0].xyz = shadePointLight(t.s.P.xyz, t.s.N.xyz, t.s.V.xyz, t.mat, t.light);",
+       false,
+       false,
+       "o[0].xyz = shadePointLight(t.s.P.xyz, t.s.N.xyz, t.s.V.xyz, t.mat, t.light);",
        {}});
   t.back().reads = {false, false, false};  // the configuration alone
   for (BrdfTerm& term : t) term.reference = scalarReference(term);

@@ -58,8 +58,8 @@ void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, 
     for (size_t t = 0; t < layout.terms.size(); ++t) {
       if (!evaluate[t]) continue;
       const float* own = &record[j][layout.first_slot[t]][0];
-      layout.terms[t]->reference(in, own, values + static_cast<size_t>(j) * where.per_configuration +
-                                              where.first[t]);
+      layout.terms[t]->reference(
+          in, own, values + static_cast<size_t>(j) * where.per_configuration + where.first[t]);
     }
   }
 }

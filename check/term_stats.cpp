@@ -1,5 +1,7 @@
 #include "check/term_stats.h"
 
+#include "check/error_bins.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -136,14 +138,11 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
   s_.max_relative = std::max(s_.max_relative, w.relative);
   s_.max_bound_ratio = std::max(s_.max_bound_ratio, w.ratio);
   if (outcome_only_) return w.ratio;
-  size_t bin = 0;
-  if (w.relative > 0.0) {
-    const double position = (std::log10(w.relative) - kMinExponent) * kBinsPerDecade;
-    // Clamped before the conversion: an infinite relative error (a NaN where the reference is
-    // finite) goes to the last bin, and converting inf to size_t would be undefined.
-    const double last = static_cast<double>(histogram_.size() - 1);
-    bin = position < 0.0 ? 1 : static_cast<size_t>(std::min(last, 1.0 + position));
-  }
+  // Bin 0 holds the exact zeros; an infinite relative error (a NaN where the reference is finite)
+  // goes to the last.
+  const size_t bin =
+      w.relative > 0.0 ? errorBin(w.relative, {kMinExponent, kBinsPerDecade, histogram_.size() - 1})
+                       : 0;
   ++histogram_[bin];
   keepWorse(s_.worst, w, &WorstValue::ratio);
   keepWorse(s_.worst_relative, w, &WorstValue::relative);

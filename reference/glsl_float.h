@@ -236,19 +236,45 @@ inline GlslFloat log2(GlslFloat x) {
   return GlslFloat::withBound(v, prop + spec, bias + spec);
 }
 
-// The error GLSL allows pow(x, y) = exp2(y * log2(x)) itself, at x^y = v whose propagated bound is
-// `prop`: log2's, carried through the product and exp2, and exp2's own.
+// The relative error GLSL allows pow(x, y) = exp2(y * log2(x)) itself, x > 0: log2's, carried
+// through the product and exp2, and exp2's own. A function of x and y alone.
+inline double powRelativeSpecification(double x, double y) {
+  const double l = std::log2(x);
+  const double log_err = (x >= 0.5 && x <= 2.0) ? 0x1p-21 : ulps(3.0, std::abs(l));
+  const double m = y * l;
+  const double m_err = std::abs(y) * log_err + kUnitRoundoff * std::abs(m);
+  // exp2 near m: relative error ln2 * m_err from its argument, plus its own 3 + 2|m| ULP.
+  return std::expm1(std::log(2.0) * m_err) + ulps(3.0 + 2.0 * std::abs(m), 1.0);
+}
+
+// The last (x, y) each thread evaluated powRelativeSpecification at, by a hash of x: the reference
+// takes the same power of the same value in several rows and forms (Schlick's (1 - LoH)^5 in
+// F_Schlick, specularBRDF and computeDirect), and the two library calls are most of pow's cost.
+// A pure function, so the kept value is the computed one, bit for bit.
+struct PowMemo {
+  static constexpr size_t kEntries = 64;
+  struct Entry {
+    uint64_t x_bits = 0;
+    double y = 0.0, relative = 0.0;
+    bool valid = false;
+  };
+  Entry entries[kEntries];
+};
+inline constinit thread_local PowMemo t_pow_memo;
+
+inline double powRelativeSpecificationKept(double x, double y) {
+  uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  PowMemo::Entry& e = t_pow_memo.entries[(bits ^ (bits >> 29)) % PowMemo::kEntries];
+  if (e.valid && e.x_bits == bits && e.y == y) return e.relative;
+  e = {bits, y, powRelativeSpecification(x, y), true};
+  return e.relative;
+}
+
+// The error GLSL allows pow(x, y) itself at x^y = v whose propagated bound is `prop`.
 inline double powSpecification(double x, double y, double v, double prop) {
   double spec = kFltMin;
-  if (x > 0.0) {
-    const double l = std::log2(x);
-    const double log_err = (x >= 0.5 && x <= 2.0) ? 0x1p-21 : ulps(3.0, std::abs(l));
-    const double m = y * l;
-    const double m_err = std::abs(y) * log_err + kUnitRoundoff * std::abs(m);
-    // exp2 near m: relative error ln2 * m_err from its argument, plus its own 3 + 2|m| ULP.
-    spec += scaleBound(std::expm1(std::log(2.0) * m_err) + ulps(3.0 + 2.0 * std::abs(m), 1.0),
-                       v + prop);
-  }
+  if (x > 0.0) spec += scaleBound(powRelativeSpecificationKept(x, y), v + prop);
   return spec;
 }
 

@@ -261,8 +261,8 @@ PBRCHECK_HOT Lanes<A> inversesqrt(const Lanes<A>& x) {
   const auto f = [](B t) { return B(1.0) / xsimd::sqrt(t); };
   const B v = f(x.value);
   const auto defined = x.value - x.bound > B(0.0);
-  const B prop = xsimd::select(
-      defined, lanes::propagateMonotone(f, x.value, x.bound, B(-INFINITY)), B(INFINITY));
+  const B prop = xsimd::select(defined, lanes::propagateMonotone(f, x.value, x.bound, B(-INFINITY)),
+                               B(INFINITY));
   const B spec = lanes::ulps(B(2.0), v + prop);
   const B bias =
       xsimd::select(lanes::isFinite(prop), lanes::propagateBias(f, x, B(-INFINITY)), prop);
@@ -327,9 +327,9 @@ PBRCHECK_HOT Lanes<A> dot(const glm::vec<3, Lanes<A>, glm::defaultp>& a,
     bias += scaleBound(abs_a, b[i].bias) + scaleBound(abs_b, a[i].bias) + both;
   }
   const double gamma3 = 3.0 * kUnitRoundoff / (1.0 - 3.0 * kUnitRoundoff);
-  return Lanes<A>::withBound(
-      value, propagated + B(gamma3) * (magnitude + propagated) + B(3.0 * kFltMin),
-      bias + B(3.0 * kRoundingBias) * magnitude + B(3.0 * kFltMin));
+  return Lanes<A>::withBound(value,
+                             propagated + B(gamma3) * (magnitude + propagated) + B(3.0 * kFltMin),
+                             bias + B(3.0 * kRoundingBias) * magnitude + B(3.0 * kFltMin));
 }
 
 // normalize of glsl_math.h: both of GLSL's evaluations (reference/forms.h).
@@ -375,5 +375,4 @@ double valueOf(const Lanes<A>&) = delete;  // a lane's value: compare lane-wise 
 }  // namespace pbrcheck::ref
 
 template <class A>
-class std::numeric_limits<pbrcheck::ref::GlslFloatLanes<A>> : public std::numeric_limits<double> {
-};
+class std::numeric_limits<pbrcheck::ref::GlslFloatLanes<A>> : public std::numeric_limits<double> {};

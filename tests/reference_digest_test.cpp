@@ -141,11 +141,10 @@ void expectLanesAreScalar(const ref::BrdfModel& model, int64_t count) {
           const size_t at = static_cast<size_t>(j) * where.per_configuration + where.first[t] + k;
           if (std::memcmp(&lanes[at], &scalar[at], sizeof(G)) == 0) continue;
           if (++mismatches <= 5)
-            ADD_FAILURE() << layout.terms[t]->name << "[" << k << "] of configuration "
-                          << first + j << ": lanes " << lanes[at].value << " +- "
-                          << lanes[at].bound << " (bias " << lanes[at].bias << "), scalar "
-                          << scalar[at].value << " +- " << scalar[at].bound << " (bias "
-                          << scalar[at].bias << ")";
+            ADD_FAILURE() << layout.terms[t]->name << "[" << k << "] of configuration " << first + j
+                          << ": lanes " << lanes[at].value << " +- " << lanes[at].bound << " (bias "
+                          << lanes[at].bias << "), scalar " << scalar[at].value << " +- "
+                          << scalar[at].bound << " (bias " << scalar[at].bias << ")";
         }
     }
   }

@@ -1,0 +1,59 @@
+#include "check/error_bins.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace pbrcheck::check {
+namespace {
+
+constexpr int kTableBits = 8;
+constexpr size_t kTable = size_t{1} << kTableBits;
+constexpr double kLog10Of2 = 0.30102999566398119521;
+// Where the approximate position must lie from an integer for its floor to be the exact one's.
+constexpr double kEdgeMargin = 1e-3;
+
+const std::array<double, kTable + 1>& log2Table() {
+  static const std::array<double, kTable + 1> table = [] {
+    std::array<double, kTable + 1> t{};
+    for (size_t i = 0; i <= kTable; ++i) t[i] = std::log2(1.0 + static_cast<double>(i) / kTable);
+    return t;
+  }();
+  return table;
+}
+
+// log10 of a normal, finite r > 0: its exponent plus log2(1 + f) of its mantissa, linear between
+// the table's points (at most h^2 / 8 max|d^2/df^2 log2(1 + f)| = 2.8e-6 off in log2, h = 1/256).
+double approximateLog10(double r) {
+  const auto bits = std::bit_cast<uint64_t>(r);
+  const int exponent = static_cast<int>(bits >> 52) - 1023;
+  const uint64_t mantissa = bits & ((uint64_t{1} << 52) - 1);
+  const size_t i = static_cast<size_t>(mantissa >> (52 - kTableBits));
+  const double d =
+      static_cast<double>(mantissa & ((uint64_t{1} << (52 - kTableBits)) - 1)) * 0x1p-44;
+  const auto& t = log2Table();
+  return (exponent + t[i] + (t[i + 1] - t[i]) * d) * kLog10Of2;
+}
+
+}  // namespace
+
+size_t errorBinByLog10(double r, const ErrorBins& bins) {
+  const double position = (std::log10(r) - bins.min_exponent) * bins.per_decade;
+  // Clamped before the conversion: an infinite relative error goes to the last bin, and converting
+  // inf to size_t would be undefined.
+  const double last = static_cast<double>(bins.last);
+  return position < 0.0 ? 1 : static_cast<size_t>(std::min(last, 1.0 + position));
+}
+
+size_t errorBin(double r, const ErrorBins& bins) {
+  if (!(r >= 0x1p-1022 && r < INFINITY)) return errorBinByLog10(r, bins);  // subnormal, inf
+  const double q = 1.0 + (approximateLog10(r) - bins.min_exponent) * bins.per_decade;
+  if (std::abs(q - std::round(q)) < kEdgeMargin) return errorBinByLog10(r, bins);
+  if (q < 1.0) return 1;
+  if (q > static_cast<double>(bins.last)) return bins.last;
+  return static_cast<size_t>(q);
+}
+
+}  // namespace pbrcheck::check

@@ -15,14 +15,12 @@ constexpr double kLog10Of2 = 0.30102999566398119521;
 // Where the approximate position must lie from an integer for its floor to be the exact one's.
 constexpr double kEdgeMargin = 1e-3;
 
-const std::array<double, kTable + 1>& log2Table() {
-  static const std::array<double, kTable + 1> table = [] {
-    std::array<double, kTable + 1> t{};
-    for (size_t i = 0; i <= kTable; ++i) t[i] = std::log2(1.0 + static_cast<double>(i) / kTable);
-    return t;
-  }();
-  return table;
-}
+// log2(1 + i/256), i = 0 ... 256 (at load: no guard on each use).
+const std::array<double, kTable + 1> kLog2Table = [] {
+  std::array<double, kTable + 1> t{};
+  for (size_t i = 0; i <= kTable; ++i) t[i] = std::log2(1.0 + static_cast<double>(i) / kTable);
+  return t;
+}();
 
 // log10 of a normal, finite r > 0: its exponent plus log2(1 + f) of its mantissa, linear between
 // the table's points (at most h^2 / 8 max|d^2/df^2 log2(1 + f)| = 2.8e-6 off in log2, h = 1/256).
@@ -33,7 +31,7 @@ double approximateLog10(double r) {
   const size_t i = static_cast<size_t>(mantissa >> (52 - kTableBits));
   const double d =
       static_cast<double>(mantissa & ((uint64_t{1} << (52 - kTableBits)) - 1)) * 0x1p-44;
-  const auto& t = log2Table();
+  const auto& t = kLog2Table;
   return (exponent + t[i] + (t[i + 1] - t[i]) * d) * kLog10Of2;
 }
 
@@ -50,10 +48,12 @@ size_t errorBinByLog10(double r, const ErrorBins& bins) {
 size_t errorBin(double r, const ErrorBins& bins) {
   if (!(r >= 0x1p-1022 && r < INFINITY)) return errorBinByLog10(r, bins);  // subnormal, inf
   const double q = 1.0 + (approximateLog10(r) - bins.min_exponent) * bins.per_decade;
-  if (std::abs(q - std::round(q)) < kEdgeMargin) return errorBinByLog10(r, bins);
-  if (q < 1.0) return 1;
-  if (q > static_cast<double>(bins.last)) return bins.last;
-  return static_cast<size_t>(q);
+  if (q < 1.0 - kEdgeMargin) return 1;  // below the first edge
+  if (q > static_cast<double>(bins.last) + kEdgeMargin) return bins.last;
+  const auto n = static_cast<size_t>(q);  // q > 0: its floor
+  const double f = q - static_cast<double>(n);
+  if (f < kEdgeMargin || f > 1.0 - kEdgeMargin) return errorBinByLog10(r, bins);  // near an edge
+  return n;
 }
 
 }  // namespace pbrcheck::check

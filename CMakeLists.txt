@@ -117,16 +117,30 @@ pbrcheck_library(pbrcheck_check check/stage.cpp check/result.cpp check/mutant.cp
                  check/brdf_mapping.cpp check/brdf_glue.cpp check/exact_sum.cpp check/shard.cpp
                  check/merge.cpp check/reference_block.cpp check/error_bins.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
-# The bounded reference in SIMD lanes (xsimd): its one file compiled for AVX2 and without -mfma,
-# so that no product and sum is fused and every lane is bit for bit the scalar reference; called
-# only where the CPU reports AVX2 (check/reference_block.cpp).
+# The bounded reference in SIMD lanes (xsimd), one file per instruction set, each compiled for its
+# set alone and called only where the CPU has it (check/reference_block.cpp). -ffp-contract=off and
+# -mno-fma: no product and sum is fused, so every lane is bit for bit the scalar reference (AVX-512F
+# has its own fma, which -mno-fma leaves on). Every function these files compile out of line
+# (an inline function, a template instantiation) names their instruction set's types, so that no
+# call from another file can land in a copy built for a set the CPU may lack: the test
+# lanes_symbols_are_local checks it. GCC 12 warns in its own avx512fintrin.h (_mm512_sqrt_pd's
+# undefined source): not this code's.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   find_package(xsimd REQUIRED)
-  target_sources(pbrcheck_check PRIVATE check/reference_lanes.cpp)
-  set_source_files_properties(check/reference_lanes.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  add_library(pbrcheck_reference_lanes OBJECT check/reference_lanes_avx2.cpp
+                                              check/reference_lanes_avx512.cpp)
+  target_include_directories(pbrcheck_reference_lanes PRIVATE ${CMAKE_SOURCE_DIR}
+                             ${CMAKE_BINARY_DIR}/generated)
   # Its headers only: Debian's xsimd target names an xtl it does not depend on (xsimd 8 needs none).
   get_target_property(PBRCHECK_XSIMD_INCLUDE xsimd INTERFACE_INCLUDE_DIRECTORIES)
-  target_include_directories(pbrcheck_check SYSTEM PRIVATE ${PBRCHECK_XSIMD_INCLUDE})
+  target_include_directories(pbrcheck_reference_lanes SYSTEM PRIVATE ${PBRCHECK_XSIMD_INCLUDE})
+  target_link_libraries(pbrcheck_reference_lanes PRIVATE glm::glm Boost::headers TBB::tbb)
+  target_compile_options(pbrcheck_reference_lanes PRIVATE ${PBRCHECK_WARNINGS} -ffp-contract=off
+                         -mno-fma)
+  set_source_files_properties(check/reference_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(check/reference_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  target_sources(pbrcheck_check PRIVATE $<TARGET_OBJECTS:pbrcheck_reference_lanes>)
   target_compile_definitions(pbrcheck_check PRIVATE PBRCHECK_REFERENCE_LANES=1)
 endif()
 target_link_libraries(pbrcheck_check PUBLIC pbrcheck_reference pbrcheck_gpu pbrcheck_io pbrcheck_ibl

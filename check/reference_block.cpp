@@ -4,33 +4,59 @@
 
 namespace pbrcheck::check {
 
-#if !defined(PBRCHECK_REFERENCE_LANES)
-namespace detail {
-bool referenceLanesBuilt() { return false; }
-void referenceBlockInLanes(const BrdfSample* const*, const glm::vec4* const*, int,
-                           const BrdfTermLayout&, const ref::BrdfModel&, const std::vector<bool>&,
-                           const BlockValueLayout&, ref::GlslFloat*) {}
-}  // namespace detail
-#endif
-
 namespace {
-
-bool cpuHasLanes() {
-#if defined(__x86_64__) && defined(__GNUC__)
-  return detail::referenceLanesBuilt() && __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
-
-std::atomic<bool>& inLanes() {
-  static std::atomic<bool> on{cpuHasLanes()};
-  return on;
-}
 
 using G = ref::GlslFloat;
 
+bool cpuHas(ReferenceIsa isa) {
+#if defined(PBRCHECK_REFERENCE_LANES) && defined(__x86_64__) && defined(__GNUC__)
+  // libgcc's check includes the operating system's support of the registers' state (XCR0).
+  if (isa == ReferenceIsa::kAvx2) return __builtin_cpu_supports("avx2");
+  if (isa == ReferenceIsa::kAvx512) return __builtin_cpu_supports("avx512f");
+#endif
+  return isa == ReferenceIsa::kScalar;
+}
+
+std::atomic<ReferenceIsa>& current() {
+  static std::atomic<ReferenceIsa> isa{availableReferenceIsas().back()};
+  return isa;
+}
+
+detail::ReferenceBlockFn lanesOf(ReferenceIsa isa) {
+#if defined(PBRCHECK_REFERENCE_LANES)
+  if (isa == ReferenceIsa::kAvx2) return &detail::referenceBlockAvx2;
+  if (isa == ReferenceIsa::kAvx512) return &detail::referenceBlockAvx512;
+#endif
+  (void)isa;
+  return nullptr;
+}
+
 }  // namespace
+
+std::string_view name(ReferenceIsa isa) {
+  switch (isa) {
+    case ReferenceIsa::kAvx2:
+      return "avx2";
+    case ReferenceIsa::kAvx512:
+      return "avx512";
+    case ReferenceIsa::kScalar:
+      break;
+  }
+  return "scalar";
+}
+
+std::vector<ReferenceIsa> availableReferenceIsas() {
+  std::vector<ReferenceIsa> out;
+  for (ReferenceIsa isa : {ReferenceIsa::kScalar, ReferenceIsa::kAvx2, ReferenceIsa::kAvx512})
+    if (cpuHas(isa)) out.push_back(isa);
+  return out;
+}
+
+ReferenceIsa referenceIsa() { return current().load(std::memory_order_relaxed); }
+
+ReferenceIsa setReferenceIsa(ReferenceIsa isa) {
+  return current().exchange(cpuHas(isa) ? isa : ReferenceIsa::kScalar);
+}
 
 BlockValueLayout::BlockValueLayout(const BrdfTermLayout& layout) {
   for (const BrdfTerm* t : layout.terms) {
@@ -39,15 +65,11 @@ BlockValueLayout::BlockValueLayout(const BrdfTermLayout& layout) {
   }
 }
 
-bool referenceInLanes() { return inLanes().load(std::memory_order_relaxed); }
-
-bool setReferenceInLanes(bool on) { return inLanes().exchange(on && cpuHasLanes()); }
-
 void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                     const bool* regular, const BrdfTermLayout& layout, const ref::BrdfModel& model,
                     const std::vector<bool>& evaluate, const BlockValueLayout& where, G* values) {
-  if (referenceInLanes()) {
-    detail::referenceBlockInLanes(s, record, n, layout, model, evaluate, where, values);
+  if (const detail::ReferenceBlockFn lanes = lanesOf(referenceIsa())) {
+    lanes(s, record, n, layout, model, evaluate, where, values);
     return;
   }
   for (int j = 0; j < n; ++j) {

@@ -1,11 +1,13 @@
 // The bounded reference of a block of configurations at once: in SIMD lanes where this CPU has
-// them (check/reference_lanes.cpp, AVX2: four configurations in one pass of the reference, bit for
-// bit each configuration's GlslFloat evaluation), one configuration after another otherwise.
+// them (check/reference_lanes.h: eight configurations in one pass of the reference with AVX-512,
+// four with AVX2, bit for bit each configuration's GlslFloat evaluation), one configuration after
+// another otherwise.
 #pragma once
 
 #include <glm/vec4.hpp>
 
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
 #include "check/brdf_sample.h"
@@ -15,7 +17,7 @@
 
 namespace pbrcheck::check {
 
-inline constexpr int kReferenceBlock = 4;  // configurations per block
+inline constexpr int kReferenceBlock = 8;  // configurations per block
 
 // Where each row's values lie among one configuration's: row t's components from first[t].
 struct BlockValueLayout {
@@ -32,18 +34,29 @@ void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, 
                     const std::vector<bool>& evaluate, const BlockValueLayout& where,
                     ref::GlslFloat* values);
 
-// Whether referenceBlock runs in SIMD lanes on this machine, and a switch for tests and benchmarks
-// that compare both ways (returns the previous setting; lanes only where the CPU has them).
-bool referenceInLanes();
-bool setReferenceInLanes(bool on);
+// How referenceBlock evaluates: one configuration at a time, or in the lanes of an instruction
+// set. The fastest this CPU (and the build) has is the default; tests and benchmarks that compare
+// them set another (setReferenceIsa returns the previous one).
+enum class ReferenceIsa { kScalar, kAvx2, kAvx512 };
+std::string_view name(ReferenceIsa isa);
+std::vector<ReferenceIsa> availableReferenceIsas();  // kScalar first
+ReferenceIsa referenceIsa();
+ReferenceIsa setReferenceIsa(ReferenceIsa isa);  // an unavailable one gives kScalar
 
 namespace detail {
-// The lanes' implementation (check/reference_lanes.cpp); false where it was not built.
-bool referenceLanesBuilt();
-void referenceBlockInLanes(const BrdfSample* const* s, const glm::vec4* const* record, int n,
-                           const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                           const std::vector<bool>& evaluate, const BlockValueLayout& where,
-                           ref::GlslFloat* values);
+// The lanes' implementations (check/reference_lanes_*.cpp), where built.
+using ReferenceBlockFn = void (*)(const BrdfSample* const*, const glm::vec4* const*, int,
+                                  const BrdfTermLayout&, const ref::BrdfModel&,
+                                  const std::vector<bool>&, const BlockValueLayout&,
+                                  ref::GlslFloat*);
+void referenceBlockAvx2(const BrdfSample* const* s, const glm::vec4* const* record, int n,
+                        const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                        const std::vector<bool>& evaluate, const BlockValueLayout& where,
+                        ref::GlslFloat* values);
+void referenceBlockAvx512(const BrdfSample* const* s, const glm::vec4* const* record, int n,
+                          const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                          const std::vector<bool>& evaluate, const BlockValueLayout& where,
+                          ref::GlslFloat* values);
 }  // namespace detail
 
 }  // namespace pbrcheck::check

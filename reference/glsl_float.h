@@ -262,7 +262,7 @@ struct PowMemo {
 };
 inline constinit thread_local PowMemo t_pow_memo;
 
-inline double powRelativeSpecificationKept(double x, double y) {
+PBRCHECK_HOT double powRelativeSpecificationKept(double x, double y) {
   uint64_t bits = 0;
   std::memcpy(&bits, &x, sizeof bits);
   PowMemo::Entry& e = t_pow_memo.entries[(bits ^ (bits >> 29)) % PowMemo::kEntries];
@@ -272,7 +272,7 @@ inline double powRelativeSpecificationKept(double x, double y) {
 }
 
 // The error GLSL allows pow(x, y) itself at x^y = v whose propagated bound is `prop`.
-inline double powSpecification(double x, double y, double v, double prop) {
+PBRCHECK_HOT double powSpecification(double x, double y, double v, double prop) {
   double spec = kFltMin;
   if (x > 0.0) spec += scaleBound(powRelativeSpecificationKept(x, y), v + prop);
   return spec;
@@ -280,17 +280,18 @@ inline double powSpecification(double x, double y, double v, double prop) {
 
 // pow(x, y) for a constant exponent y > 0 and x >= 0, as GLSL defines it: exp2(y * log2(x)).
 // Written out here so that x -> 0 (log2 -> -inf, result -> 0) stays finite in the bound.
+// x^y in double: the exponents of shaders (2, 4, 5) by products, the rest by std::pow: the same
+// values to a few double ULP, without six calls of std::pow per evaluation.
+PBRCHECK_HOT double powByConstant(double x, double y) {
+  const int n = static_cast<int>(y);
+  if (!(n == y && n >= 1 && n <= 8)) return std::pow(x, y);
+  double r = x;
+  for (int i = 1; i < n; ++i) r *= x;
+  return r;
+}
+
 inline GlslFloat pow(GlslFloat x, GlslFloat y) {
-  // The exponents of shaders (2, 4, 5) by products, the rest by std::pow: the same values to a
-  // few double ULP, without six calls of std::pow per evaluation.
-  const int n = static_cast<int>(y.value);
-  const bool small_integer = n == y.value && n >= 1 && n <= 8;
-  const auto f = [&](double t) {
-    if (!small_integer) return std::pow(t, y.value);
-    double r = t;
-    for (int i = 1; i < n; ++i) r *= t;
-    return r;
-  };
+  const auto f = [&](double t) { return powByConstant(t, y.value); };
   const double v = f(x.value);
   const double prop = propagateMonotone(f, x.value, x.bound, 0.0);
   const double spec = powSpecification(x.value, y.value, v, prop);

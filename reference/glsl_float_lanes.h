@@ -124,15 +124,6 @@ PBRCHECK_HOT xsimd::batch<double, Arch> propagateBias(F f, const GlslFloatLanes<
   return first + curvature;
 }
 
-// f lane by lane, for a library function that is not correctly rounded.
-template <class B, class F>
-B perLane(B x, F f) {
-  alignas(64) double v[B::size];
-  x.store_aligned(v);
-  for (size_t j = 0; j < B::size; ++j) v[j] = f(v[j]);
-  return B::load_aligned(v);
-}
-
 }  // namespace lanes
 
 template <class A>
@@ -140,7 +131,9 @@ using Lanes = GlslFloatLanes<A>;
 
 template <class A>
 PBRCHECK_HOT Lanes<A> operator-(const Lanes<A>& a) {
-  return Lanes<A>::withBound(-a.value, a.bound, a.bias);
+  // The sign bit flipped, as -x does (xsimd's negation may be 0 - x, which makes -(+0) +0).
+  using B = typename Lanes<A>::Batch;
+  return Lanes<A>::withBound(a.value ^ B(-0.0), a.bound, a.bias);
 }
 
 template <class A>
@@ -279,23 +272,22 @@ PBRCHECK_HOT Lanes<A> sqrt(const Lanes<A>& x) {
   return Lanes<A>::withBound(v, prop + spec, lanes::propagateBias(f, x, B(0.0)) + spec);
 }
 
-// pow of glsl_float.h for an exponent the same in every lane (the shaders' constants); its
-// library part (powSpecification) lane by lane.
+// pow of glsl_float.h: the shaders' constant exponents (the same in every lane) by products in the
+// lanes, any other lane by lane; the library part (powSpecification) lane by lane.
 template <class A>
 Lanes<A> pow(const Lanes<A>& x, const Lanes<A>& y) {
   using B = typename Lanes<A>::Batch;
-  const double e = y.value.get(0);
-  if (!xsimd::all(y.value == B(e))) {  // not one exponent: lane by lane
-    GlslFloat xs[Lanes<A>::kLanes], ys[Lanes<A>::kLanes];
-    x.toLanes(xs);
-    y.toLanes(ys);
-    for (size_t j = 0; j < Lanes<A>::kLanes; ++j) xs[j] = pow(xs[j], ys[j]);
-    return Lanes<A>::fromLanes(xs);
-  }
-  const int n = static_cast<int>(e);
-  const bool small_integer = n == e && n >= 1 && n <= 8;
+  alignas(64) double e[B::size];
+  y.value.store_aligned(e);
+  const int n = static_cast<int>(e[0]);
+  const bool products = xsimd::all(y.value == B(e[0])) && n == e[0] && n >= 1 && n <= 8;
   const auto f = [&](B t) {
-    if (!small_integer) return lanes::perLane(t, [&](double s) { return std::pow(s, e); });
+    if (!products) {
+      alignas(64) double v[B::size];
+      t.store_aligned(v);
+      for (size_t j = 0; j < B::size; ++j) v[j] = powByConstant(v[j], e[j]);
+      return B::load_aligned(v);
+    }
     B r = t;
     for (int i = 1; i < n; ++i) r *= t;
     return r;
@@ -306,7 +298,7 @@ Lanes<A> pow(const Lanes<A>& x, const Lanes<A>& y) {
   x.value.store_aligned(xv);
   v.store_aligned(vv);
   prop.store_aligned(pv);
-  for (size_t j = 0; j < B::size; ++j) vv[j] = powSpecification(xv[j], e, vv[j], pv[j]);
+  for (size_t j = 0; j < B::size; ++j) vv[j] = powSpecification(xv[j], e[j], vv[j], pv[j]);
   const B spec = B::load_aligned(vv);
   return Lanes<A>::withBound(v, prop + spec, lanes::propagateBias(f, x, B(0.0)) + spec);
 }

@@ -195,3 +195,12 @@ add_dependencies(bad_input_corpus_test pbrcheck)
 pbrcheck_test(docs_test docs_test.cpp)
 add_dependencies(docs_test pbrcheck)
 set_tests_properties(docs_test PROPERTIES TIMEOUT 1800)
+
+# No function the SIMD lanes' objects compile out of line is one another file may share (an inline
+# function or a template instantiation over scalar types): each names the object's own instruction
+# set, so no call from elsewhere can land in code built for AVX2 or AVX-512 (CMakeLists).
+if(TARGET pbrcheck_reference_lanes)
+  add_test(NAME lanes_symbols_are_local
+           COMMAND ${CMAKE_COMMAND} -DOBJECTS=$<TARGET_OBJECTS:pbrcheck_reference_lanes>
+                   -P ${CMAKE_SOURCE_DIR}/tests/support/lanes_symbols.cmake)
+endif()

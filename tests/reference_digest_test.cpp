@@ -101,6 +101,9 @@ uint64_t referenceDigest(const ref::BrdfModel& model, int64_t count) {
   return d.h;
 }
 
+// The digest of the shipped model's first 20,000 configurations.
+constexpr const char* kShipped20000 = "268e926bb703a6fb";
+
 std::string hex(uint64_t h) {
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -108,8 +111,9 @@ std::string hex(uint64_t h) {
 }
 
 // Every row's values in SIMD lanes are the one-configuration reference's, bit for bit; the first
-// that is not is named. (Where this CPU has no lanes, both sides are the scalar reference.)
-void expectLanesAreScalar(const ref::BrdfModel& model, int64_t count) {
+// that are not are named. For every instruction set this CPU has (none but the scalar: nothing
+// to compare, said).
+int lanesMismatches(ReferenceIsa isa, const ref::BrdfModel& model, int64_t count) {
   const BrdfTermLayout layout = shippedLayout();
   const auto samples = generateSamples(defaultSweep(), 0, count);
   const auto records = syntheticRecords(samples, layout, model);
@@ -129,11 +133,11 @@ void expectLanesAreScalar(const ref::BrdfModel& model, int64_t count) {
     }
     std::vector<G> lanes(kReferenceBlock * where.per_configuration);
     std::vector<G> scalar(lanes.size());
-    const bool had = setReferenceInLanes(true);
+    const ReferenceIsa had = setReferenceIsa(isa);
     referenceBlock(s, r, n, regular, layout, model, all, where, lanes.data());
-    setReferenceInLanes(false);
+    setReferenceIsa(ReferenceIsa::kScalar);
     referenceBlock(s, r, n, regular, layout, model, all, where, scalar.data());
-    setReferenceInLanes(had);
+    setReferenceIsa(had);
     for (int j = 0; j < n; ++j) {
       if (!regular[j]) continue;
       for (size_t t = 0; t < layout.terms.size(); ++t)
@@ -141,18 +145,40 @@ void expectLanesAreScalar(const ref::BrdfModel& model, int64_t count) {
           const size_t at = static_cast<size_t>(j) * where.per_configuration + where.first[t] + k;
           if (std::memcmp(&lanes[at], &scalar[at], sizeof(G)) == 0) continue;
           if (++mismatches <= 5)
-            ADD_FAILURE() << layout.terms[t]->name << "[" << k << "] of configuration " << first + j
-                          << ": lanes " << lanes[at].value << " +- " << lanes[at].bound << " (bias "
-                          << lanes[at].bias << "), scalar " << scalar[at].value << " +- "
-                          << scalar[at].bound << " (bias " << scalar[at].bias << ")";
+            ADD_FAILURE() << name(isa) << ": " << layout.terms[t]->name << "[" << k
+                          << "] of configuration " << first + j << ": lanes " << lanes[at].value
+                          << " +- " << lanes[at].bound << " (bias " << lanes[at].bias
+                          << "), scalar " << scalar[at].value << " +- " << scalar[at].bound
+                          << " (bias " << scalar[at].bias << ")";
         }
     }
   }
-  EXPECT_EQ(mismatches, 0);
+  return mismatches;
 }
 
-TEST(ReferenceLanes, AreTheScalarReferenceBitForBit) {
-  expectLanesAreScalar(ref::BrdfModel{}, 20000);
+TEST(ReferenceLanes, EveryInstructionSetIsTheScalarReferenceBitForBit) {
+  const auto isas = availableReferenceIsas();
+  if (isas.size() == 1) GTEST_SKIP() << "this CPU (or build) has no SIMD lanes for the reference";
+  ref::BrdfModel filament;
+  filament.geometry = ref::GeometryModel::kSmithGgxHeightCorrelated;
+  filament.diffuse = ref::DiffuseModel::kBurleyAlpha;
+  filament.falloff = ref::LightFalloff::kKhrRange;
+  filament.f90 = ref::GrazingReflectance::kFilament;
+  for (ReferenceIsa isa : isas) {
+    if (isa == ReferenceIsa::kScalar) continue;
+    EXPECT_EQ(lanesMismatches(isa, ref::BrdfModel{}, 20000), 0) << name(isa);
+    EXPECT_EQ(lanesMismatches(isa, filament, 5000), 0) << name(isa) << ", Filament's model";
+  }
+}
+
+// The recorded digests hold for every instruction set this CPU has (the default, the fastest, in
+// the tests below).
+TEST(ReferenceDigest, EveryInstructionSetGivesTheRecordedDigest) {
+  for (ReferenceIsa isa : availableReferenceIsas()) {
+    const ReferenceIsa had = setReferenceIsa(isa);
+    EXPECT_EQ(hex(referenceDigest(ref::BrdfModel{}, 20000)), kShipped20000) << name(isa);
+    setReferenceIsa(had);
+  }
 }
 
 TEST(ReferenceDigest, TheShippedModelOverTheDefaultSweepIsTheRecordedOne) {

@@ -1,0 +1,13 @@
+// referenceBlock in the lanes of avx2 (check/reference_lanes.h).
+#include "check/reference_lanes.h"
+
+namespace pbrcheck::check::detail {
+
+void referenceBlockAvx2(const BrdfSample* const* s, const glm::vec4* const* record, int n,
+                        const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                        const std::vector<bool>& evaluate, const BlockValueLayout& where,
+                        ref::GlslFloat* values) {
+  referenceBlockInLanes<xsimd::avx2>(s, record, n, layout, model, evaluate, where, values);
+}
+
+}  // namespace pbrcheck::check::detail

@@ -1,7 +1,9 @@
 // Term evaluations per second, on each side of the BRDF cross-check.
 //   Reference/double/*   the double-precision reference, one term over a batch, one core
-//   Reference/bounded    every term in GlslFloat (value + fp32 bound), as `validate` runs it,
-//                        on every core (oneTBB)
+//   Reference/bounded/all-terms/<isa>   every term in GlslFloat (value + fp32 bound) and its
+//                        statistics, as `validate` runs it, on every core (oneTBB): one
+//                        configuration at a time (scalar) and in the SIMD lanes this CPU has
+//                        (check/reference_block.h); the fastest is what `validate` uses
 //   Gpu/dispatch         the kernel alone: every term of every sample, glFinish, no transfer
 //   Gpu/roundtrip        upload + dispatch + readback of the results (what `validate` pays)
 // Counters: samples_per_second (one configuration) and terms_per_second (every row of
@@ -9,9 +11,16 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <map>
 #include <memory>
+#include <string>
+
+#include <unistd.h>
 
 #include "check/brdf_check.h"
+#include "check/reference_block.h"
 #include "check/sweep.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
@@ -108,22 +117,30 @@ BENCHMARK(BM_ReferenceDouble_Radiance)
     ->Name("Reference/double/radiance")
     ->Unit(benchmark::kMillisecond);
 
-// The whole comparison of `validate` for a batch whose GPU results are already in hand.
-void BM_ReferenceBounded(benchmark::State& state) {
+// The whole comparison of `validate` for a batch whose GPU results are already in hand, with the
+// reference evaluated by `isa`.
+void BM_ReferenceBounded(benchmark::State& state, check::ReferenceIsa isa) {
   const auto& s = samples(kBatch);
   check::BrdfKernel kernel(check::shippedBrdf());
   const auto gpu = kernel.run(s);
+  const check::ReferenceIsa had = check::setReferenceIsa(isa);
   for (auto _ : state) {
     check::BrdfComparer comparer(kernel.layout(), {});
     comparer.add(0, s, gpu);
     benchmark::DoNotOptimize(comparer.finish());
   }
+  check::setReferenceIsa(had);
   setCounters(state, kBatch, termRows());
 }
-BENCHMARK(BM_ReferenceBounded)
-    ->Name("Reference/bounded/all-terms")
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+
+void registerReferenceBounded() {
+  for (check::ReferenceIsa isa : check::availableReferenceIsas())
+    benchmark::RegisterBenchmark(
+        ("Reference/bounded/all-terms/" + std::string(check::name(isa))).c_str(),
+        BM_ReferenceBounded, isa)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+}
 
 void BM_GpuDispatch(benchmark::State& state) {
   const int64_t n = state.range(0);
@@ -165,10 +182,49 @@ BENCHMARK(BM_GpuRoundtrip)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The console's table, and after it each side's configurations per second and their ratio: the
+// fastest reference (what `validate` runs) against the GPU's round trip at its largest batch.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  RatioReporter() : ConsoleReporter(isatty(fileno(stdout)) ? OO_Color : OO_None) {}
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+      const auto c = r.counters.find("samples_per_second");
+      if (c == r.counters.end()) continue;
+      const std::string name = r.benchmark_name();
+      if (name.rfind("Reference/bounded/", 0) == 0) reference_[name] = c->second.value;
+      if (name.rfind("Gpu/roundtrip/", 0) == 0) gpu_ = {name, c->second.value};
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    if (reference_.empty()) return;
+    const auto best =
+        std::max_element(reference_.begin(), reference_.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    for (const auto& [name, rate] : reference_)
+      std::printf("reference %-40s %8.3f M configurations/s\n", name.c_str(), rate / 1e6);
+    if (gpu_.second > 0.0)
+      std::printf("gpu       %-40s %8.3f M configurations/s: %.1fx the reference (%s)\n",
+                  gpu_.first.c_str(), gpu_.second / 1e6, gpu_.second / best->second,
+                  best->first.c_str());
+  }
+
+ private:
+  std::map<std::string, double> reference_;
+  std::pair<std::string, double> gpu_{"", 0.0};
+};
+
 }  // namespace
 }  // namespace pbrcheck
 
 int main(int argc, char** argv) {
+  bool console = true;  // the ratio is printed after the console's table
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]).rfind("--benchmark_format=", 0) == 0)
+      console = std::string(argv[i]) == "--benchmark_format=console";
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   try {
@@ -183,7 +239,13 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("gpu_platform", info.platform);
   if (const char* t = std::getenv("LP_NUM_THREADS"))
     benchmark::AddCustomContext("LP_NUM_THREADS", t);
-  benchmark::RunSpecifiedBenchmarks();
+  pbrcheck::registerReferenceBounded();
+  if (console) {
+    pbrcheck::RatioReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+  } else {
+    benchmark::RunSpecifiedBenchmarks();  // --benchmark_format's reporter
+  }
   pbrcheck::g_context.reset();
   benchmark::Shutdown();
   return 0;

@@ -17,6 +17,8 @@ packages=(
   # maths, images, JSON, command line
   libglm-dev libboost-dev libopenimageio-dev openimageio-tools libopenexr-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev libtinygltf-dev libpcg-cpp-dev
+  # the bounded reference in SIMD lanes (check/reference_lanes.h)
+  libxsimd-dev
   # the results store (--store, docs/STORE.md): SQLite, and PostgreSQL through libpqxx; the
   # server, for the tests that start one
   libsqlite3-dev libpqxx-dev postgresql

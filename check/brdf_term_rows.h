@@ -36,13 +36,15 @@ struct GpuIntermediatesOf {
 
 // What several rows of one evaluation form alike, kept by the first and read by the others (the
 // same function of the same inputs, so the same bits): the exact scene vectors of N, V, L
-// (termInputsOf forms them for H's bound; the row computeSceneVectors is they), and the lobes on
-// the GPU's scene vectors (the rows specularBRDF and diffuseBRDF; computeDirect lights them).
+// (termInputsOf forms them for H's bound; the row computeSceneVectors is they), and on the GPU's
+// scene vectors D, G and V (their rows; the specular lobe reads them) and the lobes (the rows
+// specularBRDF and diffuseBRDF; computeDirect lights them).
 // Only for an evaluation of the rows under one model: not around approximations, whose model
 // changes between rows.
 template <class T>
 struct SharedTerms {
   std::optional<ref::SceneVectors<T>> exact_sv;
+  std::optional<T> D, G, V;  // on the GPU's scene vectors: the rows, and the specular lobe's
   std::optional<ref::Vec3<T>> specular, diffuse;
 };
 
@@ -198,16 +200,34 @@ void computeDiffuseColor(const TermInputsOf<T>& in, const T*, T* r) {
   store3(r, ref::computeDiffuseColor(in.mat));
 }
 template <class T>
+T distribution(const TermInputsOf<T>& in) {
+  return sharedOr(in, &SharedTerms<T>::D,
+                  [&] { return ref::D_GGX(in.gpu.sv.NoH, in.mat.roughness, *in.model); });
+}
+template <class T>
+T geometry(const TermInputsOf<T>& in) {
+  return sharedOr(in, &SharedTerms<T>::G, [&] {
+    return ref::G_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
+  });
+}
+template <class T>
+T visibility(const TermInputsOf<T>& in) {
+  return sharedOr(in, &SharedTerms<T>::V, [&] {
+    return ref::V_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
+  });
+}
+
+template <class T>
 void D_GGX(const TermInputsOf<T>& in, const T*, T* r) {
-  r[0] = ref::D_GGX(in.gpu.sv.NoH, in.mat.roughness, *in.model);
+  r[0] = distribution(in);
 }
 template <class T>
 void G_Smith(const TermInputsOf<T>& in, const T*, T* r) {
-  r[0] = ref::G_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
+  r[0] = geometry(in);
 }
 template <class T>
 void V_Smith(const TermInputsOf<T>& in, const T*, T* r) {
-  r[0] = ref::V_Smith(in.gpu.sv.NoV, in.gpu.sv.NoL, in.mat.roughness, *in.model);
+  r[0] = visibility(in);
 }
 template <class T>
 void F_Schlick(const TermInputsOf<T>& in, const T*, T* r) {
@@ -221,8 +241,11 @@ void F_SchlickF90(const TermInputsOf<T>& in, const T* own, T* r) {
 }
 template <class T>
 ref::Vec3<T> specularLobe(const TermInputsOf<T>& in) {
-  return sharedOr(in, &SharedTerms<T>::specular,
-                  [&] { return ref::specularBRDF(in.gpu.sv, in.mat, *in.model); });
+  return sharedOr(in, &SharedTerms<T>::specular, [&] {
+    return ref::specularLobe(
+        in.gpu.sv, in.mat, *in.model, distribution(in), [&] { return visibility(in); },
+        [&] { return geometry(in); });
+  });
 }
 template <class T>
 ref::Vec3<T> diffuseLobe(const TermInputsOf<T>& in) {

@@ -19,22 +19,33 @@ namespace pbrcheck::ref {
 // in the visibility form F (D V), whose value at NoV = 0 and NoL = 0 is the model's limit (the G
 // form is 0 / 0 there). The G form F (D G) / max(4 NoL NoV, eps) is a standard form where it
 // agrees (reference/forms.h).
-template <class T>
-Vec3<T> specularBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
+//
+// specularLobe takes D and, as callables evaluated only for the forms that read them, V_Smith and
+// G_Smith at sv (for a caller that holds them already); specularBRDF forms its own.
+template <class T, class VisibilityOf, class GeometryOf>
+Vec3<T> specularLobe(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model,
+                     const T& D, VisibilityOf V, GeometryOf G) {
   const Vec3<T> f0 = computeF0(mat, model);
-  const T D = D_GGX(sv.NoH, mat.roughness, model);
   // Fresnel at LoH, or at VoH = dot(V, H) as a lobe that forms its own half vector reads it: equal
   // in real arithmetic, apart by |V - L| |dH| where V and L are nearly opposite.
   const Vec3<T> F =
       anyForm([&] { return F_Model(sv.LoH, f0, model); },
               [&] { return F_Model(clamp(dot(sv.V, sv.H), T(0.0), T(1.0)), f0, model); });
   const Vec3<T> fs =
-      anyForm([&] { return F * (D * V_Smith(sv.NoV, sv.NoL, mat.roughness, model)); },
+      anyForm([&] { return F * (D * V()); },
               [&] {
-                const T G = G_Smith(sv.NoV, sv.NoL, mat.roughness, model);
-                return F * (D * G) / max(T(4.0) * sv.NoL * sv.NoV, T(model.min_denominator));
+                const T g = G();
+                return F * (D * g) / max(T(4.0) * sv.NoL * sv.NoV, T(model.min_denominator));
               });
   return deviated(fs, model, &TermDeviations::specular);
+}
+
+template <class T>
+Vec3<T> specularBRDF(const SceneVectors<T>& sv, const MatProps<T>& mat, const BrdfModel& model) {
+  return specularLobe(
+      sv, mat, model, D_GGX(sv.NoH, mat.roughness, model),
+      [&] { return V_Smith(sv.NoV, sv.NoL, mat.roughness, model); },
+      [&] { return G_Smith(sv.NoV, sv.NoL, mat.roughness, model); });
 }
 
 // f_d = diffuse_color / pi (Lambert), optionally weighted by (1 - F) (BrdfModel::diffuse); the

@@ -29,8 +29,9 @@ double approximateLog10(double r) {
   const int exponent = static_cast<int>(bits >> 52) - 1023;
   const uint64_t mantissa = bits & ((uint64_t{1} << 52) - 1);
   const size_t i = static_cast<size_t>(mantissa >> (52 - kTableBits));
-  const double d =
-      static_cast<double>(mantissa & ((uint64_t{1} << (52 - kTableBits)) - 1)) * 0x1p-44;
+  // Through int64_t: SSE2 converts a signed integer in one instruction, an unsigned in several.
+  const auto low = static_cast<int64_t>(mantissa & ((uint64_t{1} << (52 - kTableBits)) - 1));
+  const double d = static_cast<double>(low) * 0x1p-44;
   const auto& t = kLog2Table;
   return (exponent + t[i] + (t[i + 1] - t[i]) * d) * kLog10Of2;
 }
@@ -49,11 +50,11 @@ size_t errorBin(double r, const ErrorBins& bins) {
   if (!(r >= 0x1p-1022 && r < INFINITY)) return errorBinByLog10(r, bins);  // subnormal, inf
   const double q = 1.0 + (approximateLog10(r) - bins.min_exponent) * bins.per_decade;
   if (q < 1.0 - kEdgeMargin) return 1;  // below the first edge
-  if (q > static_cast<double>(bins.last) + kEdgeMargin) return bins.last;
-  const auto n = static_cast<size_t>(q);  // q > 0: its floor
+  if (q > static_cast<double>(static_cast<int64_t>(bins.last)) + kEdgeMargin) return bins.last;
+  const auto n = static_cast<int64_t>(q);  // q > 0: its floor
   const double f = q - static_cast<double>(n);
   if (f < kEdgeMargin || f > 1.0 - kEdgeMargin) return errorBinByLog10(r, bins);  // near an edge
-  return n;
+  return static_cast<size_t>(n);
 }
 
 }  // namespace pbrcheck::check

@@ -1,6 +1,10 @@
 #include "check/reference_block.h"
 
 #include <atomic>
+#include <cstdlib>
+#include <string>
+
+#include "io/error.h"
 
 namespace pbrcheck::check {
 
@@ -17,8 +21,24 @@ bool cpuHas(ReferenceIsa isa) {
   return isa == ReferenceIsa::kScalar;
 }
 
+// The fastest this CPU has, or the one PBRCHECK_REFERENCE_ISA names (scalar, avx2, avx512): a
+// name that is none of them, or a set the CPU lacks, is an input error.
+ReferenceIsa initialIsa() {
+  const auto available = availableReferenceIsas();
+  const char* chosen = std::getenv("PBRCHECK_REFERENCE_ISA");
+  if (!chosen || !*chosen) return available.back();
+  std::string names;
+  for (ReferenceIsa isa : available) {
+    if (name(isa) == chosen) return isa;
+    names += (names.empty() ? "" : ", ") + std::string(name(isa));
+  }
+  throw InputError("PBRCHECK_REFERENCE_ISA=" + std::string(chosen) +
+                   ": not an instruction set this CPU and build run the reference in (" + names +
+                   ")");
+}
+
 std::atomic<ReferenceIsa>& current() {
-  static std::atomic<ReferenceIsa> isa{availableReferenceIsas().back()};
+  static std::atomic<ReferenceIsa> isa{initialIsa()};
   return isa;
 }
 

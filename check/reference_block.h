@@ -35,8 +35,9 @@ void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, 
                     ref::GlslFloat* values);
 
 // How referenceBlock evaluates: one configuration at a time, or in the lanes of an instruction
-// set. The fastest this CPU (and the build) has is the default; tests and benchmarks that compare
-// them set another (setReferenceIsa returns the previous one).
+// set. The fastest this CPU (and the build) has is the default, or the one the environment variable
+// PBRCHECK_REFERENCE_ISA names (scalar, avx2, avx512; another is an InputError at the first use);
+// tests and benchmarks that compare them set another (setReferenceIsa returns the previous one).
 enum class ReferenceIsa { kScalar, kAvx2, kAvx512 };
 std::string_view name(ReferenceIsa isa);
 std::vector<ReferenceIsa> availableReferenceIsas();  // kScalar first

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "check/reference_block.h"
 #include "check/result.h"
 #include "check/sweep.h"
 #include "check/validate.h"
@@ -225,6 +226,7 @@ int runValidate(const ValidateOptions& o) {
     return kExitPass;
   }
   checkShardStore(o.store, o.shard);
+  check::referenceIsa();  // PBRCHECK_REFERENCE_ISA, an input error before any output
   const check::ValidateOptions inputs = stageOptions(o);
   std::optional<OutputSet> set;  // the --out folder, checked before any work
   if (!o.out_dir.empty()) set.emplace(o.out_dir, "--out", "pbrcheck validate");

@@ -227,5 +227,17 @@ TEST_F(Cli, ANanWhereTheModelIsUndefinedIsARobustnessWarningUnlessStrict) {
   EXPECT_EQ(strict.exit_code, 1) << strict.out;
 }
 
+// PBRCHECK_REFERENCE_ISA chooses how the reference is evaluated (docs/VALIDATE.md): the scalar
+// one gives the verdict the default does, and a name that is none is an input error that names it,
+// before any output.
+TEST(CliReference, TheIsaCanBeChosenAndAWrongOneIsAnInputError) {
+  const auto scalar = runPbrcheck("validate" + kFast, "PBRCHECK_REFERENCE_ISA=scalar");
+  EXPECT_EQ(scalar.exit_code, 0) << scalar.err;
+  const auto bad = runPbrcheck("validate" + kFast, "PBRCHECK_REFERENCE_ISA=sse9");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("PBRCHECK_REFERENCE_ISA=sse9"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.out, "");
+}
+
 }  // namespace
 }  // namespace pbrcheck

@@ -190,10 +190,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+      // A run's own figure, or its median over --benchmark_repetitions.
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      if ((r.run_type != Run::RT_Iteration && !median) || r.error_occurred) continue;
       const auto c = r.counters.find("samples_per_second");
       if (c == r.counters.end()) continue;
-      const std::string name = r.benchmark_name();
+      const std::string name = r.run_name.str();
       if (name.rfind("Reference/bounded/", 0) == 0) reference_[name] = c->second.value;
       if (name.rfind("Gpu/roundtrip/", 0) == 0) gpu_ = {name, c->second.value};
     }

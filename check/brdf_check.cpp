@@ -142,26 +142,26 @@ void compareExactBlock(int64_t first, const BrdfSample* s, const glm::vec4* reco
                        const ref::BrdfModel& model, const ReferenceReuse& cache,
                        std::vector<TermAccumulator>& acc) {
   const size_t rows = layout.terms.size();
-  const BrdfSample* samples[kReferenceBlock];
-  const glm::vec4* records[kReferenceBlock];
-  bool regular[kReferenceBlock];
-  std::vector<bool> evaluate(rows, false), reused(rows * kReferenceBlock, false);
+  const BrdfSample* samples[kReferenceBlock] = {};
+  const glm::vec4* records[kReferenceBlock] = {};
+  bool regular[kReferenceBlock] = {};
+  BlockNeeds needs{}, reused{};
   for (int j = 0; j < n; ++j) {
     const int64_t i = first + j;
+    const auto lane = static_cast<size_t>(j);
     samples[j] = s + j;
-    records[j] = record + static_cast<size_t>(j) * stride;
+    records[j] = record + lane * stride;
     regular[j] = singularityOf(*samples[j], model) == Singularity::kNone;
     if (!regular[j]) continue;
     for (size_t t = 0; t < rows; ++t) {
       if (t < cache.unchanged.size() && cache.unchanged[t]) continue;  // the cache's row
       const bool from_cache = cache.reuse && cache.reuse->sameInputs(i, t, records[j]);
-      reused[static_cast<size_t>(j) * rows + t] = from_cache;
-      if (!from_cache) evaluate[t] = true;
+      reused[lane][t] = from_cache;
+      needs[lane][t] = !from_cache;
     }
   }
   G values[kReferenceBlock * kMaxValues];
-  if (std::find(evaluate.begin(), evaluate.end(), true) != evaluate.end())
-    referenceBlock(samples, records, n, regular, layout, model, evaluate, where, values);
+  referenceBlock(samples, records, n, layout, model, needs, where, values);
   float gpu[kMaxComponents];
   for (int j = 0; j < n; ++j) {
     const int64_t i = first + j;
@@ -177,7 +177,7 @@ void compareExactBlock(int64_t first, const BrdfSample* s, const glm::vec4* reco
       const BrdfTerm& term = *layout.terms[t];
       const glm::vec4* slots = records[j] + layout.first_slot[t];
       for (size_t k = 0; k < term.components.size(); ++k) gpu[k] = slots[k / 4][k % 4];
-      if (reused[static_cast<size_t>(j) * rows + t]) {
+      if (reused[static_cast<size_t>(j)][t]) {
         if (cache.reuse->compared(i, t))
           addRow(i, t, layout, gpu, cache.reuse->values(i, t), acc[t]);
         continue;
@@ -278,8 +278,9 @@ BrdfComparer::BrdfComparer(const BrdfTermLayout& layout, const ref::BrdfModel& m
       cache_(approximations_.empty() ? cache : ReferenceReuse{}),
       total_(accumulatorsOf(layout_, approximated_)),
       values_(layout_) {
-  if (values_.per_configuration > static_cast<size_t>(kMaxValues))
-    throw std::logic_error("BrdfComparer: a record of over 64 values");
+  if (values_.per_configuration > static_cast<size_t>(kMaxValues) ||
+      layout_.terms.size() > kMaxBlockRows)
+    throw std::logic_error("BrdfComparer: a layout of over 64 values or 32 rows");
   if (cache_.reuse && !cache_.reuse->sameLayout(layout_)) cache_.reuse = nullptr;
   if (cache_.record_into && !cache_.record_into->sameLayout(layout_))
     throw std::invalid_argument("BrdfComparer: a reference cache of another layout");

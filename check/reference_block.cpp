@@ -86,19 +86,22 @@ BlockValueLayout::BlockValueLayout(const BrdfTermLayout& layout) {
 }
 
 void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, int n,
-                    const bool* regular, const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                    const std::vector<bool>& evaluate, const BlockValueLayout& where, G* values) {
+                    const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                    const BlockNeeds& needs, const BlockValueLayout& where, G* values) {
   if (const detail::ReferenceBlockFn lanes = lanesOf(referenceIsa())) {
-    lanes(s, record, n, layout, model, evaluate, where, values);
+    std::bitset<kMaxBlockRows> rows;
+    for (int j = 0; j < n; ++j) rows |= needs[static_cast<size_t>(j)];
+    if (rows.any()) lanes(s, record, n, layout, model, rows, where, values);
     return;
   }
   for (int j = 0; j < n; ++j) {
-    if (!regular[j]) continue;
+    const auto& need = needs[static_cast<size_t>(j)];
+    if (need.none()) continue;
     SharedTerms<G> shared;
     const BrdfTermInputs in =
         termInputsOf<G>(&s[j], &record[j], layout.intermediates(), model, &shared);
     for (size_t t = 0; t < layout.terms.size(); ++t) {
-      if (!evaluate[t]) continue;
+      if (!need[t]) continue;
       const float* own = &record[j][layout.first_slot[t]][0];
       layout.terms[t]->reference(
           in, own, values + static_cast<size_t>(j) * where.per_configuration + where.first[t]);

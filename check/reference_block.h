@@ -6,6 +6,8 @@
 
 #include <glm/vec4.hpp>
 
+#include <array>
+#include <bitset>
 #include <cstddef>
 #include <string_view>
 #include <vector>
@@ -26,13 +28,17 @@ struct BlockValueLayout {
   explicit BlockValueLayout(const BrdfTermLayout& layout);
 };
 
-// The reference values of the rows t with `evaluate[t]` for configurations s[j] with GPU records
-// record[j], j < n <= kReferenceBlock, into values[j * per_configuration + first[t] + k]; the
-// configurations j with !regular[j] (singular: check/robustness.h) may be left out.
+// Which rows each configuration of a block needs evaluated: needs[j][t] for row t of
+// configuration j (none for a singular configuration, check/robustness.h).
+inline constexpr size_t kMaxBlockRows = 32;
+using BlockNeeds = std::array<std::bitset<kMaxBlockRows>, kReferenceBlock>;
+
+// The reference values of the rows each configuration s[j] (with its GPU record record[j], j < n
+// <= kReferenceBlock) needs, into values[j * per_configuration + first[t] + k]. In lanes, a row
+// any configuration needs is evaluated for all of them; one at a time, only where needed.
 void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, int n,
-                    const bool* regular, const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                    const std::vector<bool>& evaluate, const BlockValueLayout& where,
-                    ref::GlslFloat* values);
+                    const BrdfTermLayout& layout, const ref::BrdfModel& model,
+                    const BlockNeeds& needs, const BlockValueLayout& where, ref::GlslFloat* values);
 
 // How referenceBlock evaluates: one configuration at a time, or in the lanes of an instruction
 // set. The fastest this CPU (and the build) has is the default, or the one the environment variable
@@ -48,15 +54,15 @@ namespace detail {
 // The lanes' implementations (check/reference_lanes_*.cpp), where built.
 using ReferenceBlockFn = void (*)(const BrdfSample* const*, const glm::vec4* const*, int,
                                   const BrdfTermLayout&, const ref::BrdfModel&,
-                                  const std::vector<bool>&, const BlockValueLayout&,
+                                  const std::bitset<kMaxBlockRows>&, const BlockValueLayout&,
                                   ref::GlslFloat*);
 void referenceBlockAvx2(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                         const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                        const std::vector<bool>& evaluate, const BlockValueLayout& where,
+                        const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
                         ref::GlslFloat* values);
 void referenceBlockAvx512(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                           const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                          const std::vector<bool>& evaluate, const BlockValueLayout& where,
+                          const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
                           ref::GlslFloat* values);
 }  // namespace detail
 

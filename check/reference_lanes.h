@@ -21,7 +21,7 @@ namespace pbrcheck::check::detail {
 template <class Arch>
 void referenceBlockInLanes(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                            const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                           const std::vector<bool>& evaluate, const BlockValueLayout& where,
+                           const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
                            ref::GlslFloat* values) {
   using G = ref::GlslFloat;
   using L = ref::GlslFloatLanes<Arch>;
@@ -40,7 +40,7 @@ void referenceBlockInLanes(const BrdfSample* const* s, const glm::vec4* const* r
     const TermInputsOf<L> in =
         termInputsOf<L>(lane_sample, lane_record, layout.intermediates(), model, &shared);
     for (size_t t = 0; t < layout.terms.size(); ++t) {
-      if (!evaluate[t]) continue;
+      if (!rows[t]) continue;
       const BrdfTerm& term = *layout.terms[t];
       const size_t components = term.components.size();
       L own[16], r[16];

@@ -5,9 +5,9 @@ namespace pbrcheck::check::detail {
 
 void referenceBlockAvx2(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                         const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                        const std::vector<bool>& evaluate, const BlockValueLayout& where,
+                        const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
                         ref::GlslFloat* values) {
-  referenceBlockInLanes<xsimd::avx2>(s, record, n, layout, model, evaluate, where, values);
+  referenceBlockInLanes<xsimd::avx2>(s, record, n, layout, model, rows, where, values);
 }
 
 }  // namespace pbrcheck::check::detail

@@ -10,6 +10,7 @@
 // (rounded), as a GPU's would be.
 #include <gtest/gtest.h>
 
+#include <bitset>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -118,7 +119,8 @@ int lanesMismatches(ReferenceIsa isa, const ref::BrdfModel& model, int64_t count
   const auto samples = generateSamples(defaultSweep(), 0, count);
   const auto records = syntheticRecords(samples, layout, model);
   const BlockValueLayout where(layout);
-  const std::vector<bool> all(layout.terms.size(), true);
+  std::bitset<kMaxBlockRows> all;
+  for (size_t t = 0; t < layout.terms.size(); ++t) all.set(t);
   const auto slots = static_cast<size_t>(layout.slots);
   int mismatches = 0;
   for (int64_t first = 0; first < count; first += kReferenceBlock) {
@@ -126,17 +128,19 @@ int lanesMismatches(ReferenceIsa isa, const ref::BrdfModel& model, int64_t count
     const BrdfSample* s[kReferenceBlock];
     const glm::vec4* r[kReferenceBlock];
     bool regular[kReferenceBlock];
+    BlockNeeds needs{};
     for (int j = 0; j < n; ++j) {
       s[j] = &samples[static_cast<size_t>(first + j)];
       r[j] = &records[static_cast<size_t>(first + j) * slots];
       regular[j] = singularityOf(*s[j], model) == Singularity::kNone;
+      if (regular[j]) needs[static_cast<size_t>(j)] = all;
     }
     std::vector<G> lanes(kReferenceBlock * where.per_configuration);
     std::vector<G> scalar(lanes.size());
     const ReferenceIsa had = setReferenceIsa(isa);
-    referenceBlock(s, r, n, regular, layout, model, all, where, lanes.data());
+    referenceBlock(s, r, n, layout, model, needs, where, lanes.data());
     setReferenceIsa(ReferenceIsa::kScalar);
-    referenceBlock(s, r, n, regular, layout, model, all, where, scalar.data());
+    referenceBlock(s, r, n, layout, model, needs, where, scalar.data());
     setReferenceIsa(had);
     for (int j = 0; j < n; ++j) {
       if (!regular[j]) continue;

@@ -109,7 +109,7 @@ target_link_libraries(pbrcheck_render PUBLIC pbrcheck_scene pbrcheck_ibl)
 # check/: the stage model and validate's stages: sweeps, the GPU kernels' drivers, error
 # statistics, accuracy measurements, mutants.
 pbrcheck_library(pbrcheck_check check/stage.cpp check/result.cpp check/mutant.cpp check/sweep.cpp
-                 check/term_stats.cpp check/brdf_terms.cpp check/brdf_check.cpp check/brdf_reference_cache.cpp check/robustness.cpp
+                 check/term_stats.cpp check/brdf_terms.cpp check/brdf_check.cpp check/brdf_comparer.cpp check/brdf_reference_cache.cpp check/robustness.cpp
                  check/approximations.cpp
                  check/brdf_stage.cpp check/ibl_check.cpp check/ibl_lookups.cpp check/ibl_accuracy.cpp
                  check/dfg_oracles.cpp check/ibl_stage.cpp check/chi2.cpp check/frame_check.cpp

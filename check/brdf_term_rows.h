@@ -87,23 +87,19 @@ ref::Vec3<T> gatherVec3(const ref::Vec3<ref::GlslFloat>* v) {
           lanes_of::gather<T>([&](size_t j) { return v[j].z; })};
 }
 
-// The inputs of configurations `s[j]` with GPU records `record[j]`, j < T::kLanes (termInputs of
-// check/brdf_terms.h for one).
+// The sample's floats of configurations s[j], j < T::kLanes, exact: N, V, L, P, the material and
+// the light (the rest of TermInputsOf left as it is).
 template <class T>
-TermInputsOf<T> termInputsOf(const BrdfSample* const* s, const glm::vec4* const* record,
-                             IntermediateSlots slots, const ref::BrdfModel& model,
-                             SharedTerms<T>* shared = nullptr) {
+void sampleInputsOf(const BrdfSample* const* s, TermInputsOf<T>& in) {
   using G = ref::GlslFloat;
   constexpr size_t n = T::kLanes;
-  TermInputsOf<T> in;
-  in.sample = s[0];
-  in.model = &model;
   ref::Vec3<G> v[n];
   const auto vec = [&](auto of) {
     for (size_t j = 0; j < n; ++j) v[j] = of(j);
     return gatherVec3<T>(v);
   };
   const auto scalar = [&](auto of) { return lanes_of::gather<T>(of); };
+  in.sample = s[0];
   in.N = vec([&](size_t j) { return vec3Of<G>(s[j]->N); });
   in.V = vec([&](size_t j) { return vec3Of<G>(s[j]->V); });
   in.L = vec([&](size_t j) { return vec3Of<G>(s[j]->L); });
@@ -124,14 +120,22 @@ TermInputsOf<T> termInputsOf(const BrdfSample* const* s, const glm::vec4* const*
   in.light.color = vec([&](size_t j) { return l[j].color; });
   in.light.intensity = scalar([&](size_t j) { return l[j].intensity; });
   in.light.range = scalar([&](size_t j) { return l[j].range; });
+}
 
+// The GPU's intermediates from records record[j] (their rows' slots), on the exact N, V, L; H
+// carries the bound of the exact H, `exact_H`.
+template <class T>
+GpuIntermediatesOf<T> gpuIntermediatesOf(const glm::vec4* const* record, IntermediateSlots slots,
+                                         const TermInputsOf<T>& in, const ref::Vec3<T>& exact_H) {
+  using G = ref::GlslFloat;
   const auto value = [&](int first, int k) {
-    return scalar([&](size_t j) { return G(double(record[j][first + k / 4][k % 4])); });
+    return lanes_of::gather<T>(
+        [&](size_t j) { return G(double(record[j][first + k / 4][k % 4])); });
   };
-  const auto gpu_vec = [&](int first, int k) {
+  const auto vec = [&](int first, int k) {
     return ref::Vec3<T>{value(first, k), value(first, k + 1), value(first, k + 2)};
   };
-  GpuIntermediatesOf<T>& g = in.gpu;
+  GpuIntermediatesOf<T> g;
   g.sv.N = in.N;
   g.sv.V = in.V;
   g.sv.L = in.L;
@@ -142,22 +146,34 @@ TermInputsOf<T> termInputsOf(const BrdfSample* const* s, const glm::vec4* const*
   // The GPU's H is one evaluation of normalize(V + L); a lobe that forms its own is another, within
   // the bound of the exact H: H carries that bound (its distance to the exact H and the exact H's
   // own), so that a form reading dot(V, H) for LoH is bounded where H is ill-conditioned.
-  const ref::SceneVectors<T> exact = ref::computeSceneVectors(in.N, in.V, in.L, model);
-  const ref::Vec3<T>& exact_H = exact.H;
-  in.shared = shared;
-  if (shared) shared->exact_sv = exact;
-  g.sv.H = gpu_vec(slots.vectors, 4);
+  g.sv.H = vec(slots.vectors, 4);
   for (int k = 0; k < 3; ++k) {
     using std::abs;
     T& h = g.sv.H[k];
     const T& e = exact_H[k];
     h = T::withBound(h.value, e.bound + abs(h.value - e.value));
   }
-  g.sv.R = gpu_vec(slots.vectors, 7);
-  g.f0 = gpu_vec(slots.f0, 0);
+  g.sv.R = vec(slots.vectors, 7);
+  g.f0 = vec(slots.f0, 0);
   g.distance = value(slots.light, 0);
   g.attenuation = value(slots.light, 1);
-  g.light_in = gpu_vec(slots.light, 2);
+  g.light_in = vec(slots.light, 2);
+  return g;
+}
+
+// The inputs of configurations `s[j]` with GPU records `record[j]`, j < T::kLanes (termInputs of
+// check/brdf_terms.h for one); `shared`, where given, keeps the exact scene vectors formed here.
+template <class T>
+TermInputsOf<T> termInputsOf(const BrdfSample* const* s, const glm::vec4* const* record,
+                             IntermediateSlots slots, const ref::BrdfModel& model,
+                             SharedTerms<T>* shared = nullptr) {
+  TermInputsOf<T> in;
+  sampleInputsOf(s, in);
+  in.model = &model;
+  in.shared = shared;
+  const ref::SceneVectors<T> exact = ref::computeSceneVectors(in.N, in.V, in.L, model);
+  if (shared) shared->exact_sv = exact;
+  in.gpu = gpuIntermediatesOf(record, slots, in, exact.H);
   return in;
 }
 

@@ -138,8 +138,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(pbrcheck_reference_lanes PRIVATE ${PBRCHECK_WARNINGS} -ffp-contract=off
                          -mno-fma)
   set_source_files_properties(check/reference_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-  set_source_files_properties(check/reference_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx512f;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  set_source_files_properties(
+    check/reference_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized>")
   target_sources(pbrcheck_check PRIVATE $<TARGET_OBJECTS:pbrcheck_reference_lanes>)
   target_compile_definitions(pbrcheck_check PRIVATE PBRCHECK_REFERENCE_LANES=1)
 endif()

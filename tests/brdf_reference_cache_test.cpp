@@ -16,20 +16,14 @@
 #include "check/brdf_stage.h"
 #include "check/robustness.h"
 #include "check/sweep.h"
-#include "gpu/shader_library.h"
 #include "reports/row_json.h"
+#include "support/brdf_layout.h"
 #include "support/fixtures.h"
 
 namespace pbrcheck::check {
 namespace {
 
 using G = ref::GlslFloat;
-
-BrdfTermLayout shippedLayout() {
-  gpu::IncludeOptions options;
-  options.include_dirs = {gpu::shaderRoot()};
-  return brdfTermLayout(gpu::loadShaderSourceText(shippedBrdf(), options).text);
-}
 
 void storeRow(const BrdfTermLayout& layout, const BrdfTermInputs& in, int t, glm::vec4* record) {
   G values[16];
@@ -55,7 +49,7 @@ std::vector<glm::vec4> recordOf(const BrdfSample& s, const BrdfTermLayout& layou
 bool sameBits(const G* a, const G* b, size_t n) { return std::memcmp(a, b, n * sizeof(G)) == 0; }
 
 TEST(BrdfReferenceCache, ARowThatDoesNotReadItsOwnValuesIgnoresThem) {
-  const BrdfTermLayout layout = shippedLayout();
+  const BrdfTermLayout layout = test::shippedBrdfLayout();
   const ref::BrdfModel model;
   const auto samples = generateSamples(defaultSweep(), 0, 512);
   std::vector<int> differs(layout.terms.size(), 0);
@@ -87,7 +81,7 @@ TEST(BrdfReferenceCache, ARowThatDoesNotReadItsOwnValuesIgnoresThem) {
 // not declare (BrdfTerm::reads), and each declaration is needed: the intermediate changes it
 // somewhere. A row compared on the BRDF's domain (NoL > 0, the GPU's) reads the scene vectors.
 TEST(BrdfReferenceCache, ARowIgnoresTheIntermediatesItDoesNotDeclare) {
-  const BrdfTermLayout layout = shippedLayout();
+  const BrdfTermLayout layout = test::shippedBrdfLayout();
   const ref::BrdfModel model;
   const auto samples = generateSamples(defaultSweep(), 0, 512);
   const char* intermediates[] = {"computeSceneVectors", "computeF0", "pointLightAttenuation"};

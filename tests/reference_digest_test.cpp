@@ -21,19 +21,13 @@
 #include "check/reference_block.h"
 #include "check/robustness.h"
 #include "check/sweep.h"
-#include "gpu/shader_library.h"
 #include "reports/row_json.h"
+#include "support/brdf_layout.h"
 
 namespace pbrcheck::check {
 namespace {
 
 using G = ref::GlslFloat;
-
-BrdfTermLayout shippedLayout() {
-  gpu::IncludeOptions options;
-  options.include_dirs = {gpu::shaderRoot()};
-  return brdfTermLayout(gpu::loadShaderSourceText(shippedBrdf(), options).text);
-}
 
 // FNV-1a, 64 bits.
 struct Digest {
@@ -85,7 +79,7 @@ std::vector<glm::vec4> syntheticRecords(const std::vector<BrdfSample>& samples,
 // The digest of every compared row's reference values and of every finished row, for `count`
 // configurations of the default sweep under `model`.
 uint64_t referenceDigest(const ref::BrdfModel& model, int64_t count) {
-  const BrdfTermLayout layout = shippedLayout();
+  const BrdfTermLayout layout = test::shippedBrdfLayout();
   const auto samples = generateSamples(defaultSweep(), 0, count);
   const auto records = syntheticRecords(samples, layout, model);
   BrdfReferenceCache cache(layout, {0, count});
@@ -105,6 +99,17 @@ uint64_t referenceDigest(const ref::BrdfModel& model, int64_t count) {
 // The digest of the shipped model's first 20,000 configurations.
 constexpr const char* kShipped20000 = "268e926bb703a6fb";
 
+// Filament's choices: the height-correlated visibility, Burley on alpha, KHR's range window and
+// the f90 of Lagarde.
+ref::BrdfModel filamentModel() {
+  ref::BrdfModel model;
+  model.geometry = ref::GeometryModel::kSmithGgxHeightCorrelated;
+  model.diffuse = ref::DiffuseModel::kBurleyAlpha;
+  model.falloff = ref::LightFalloff::kKhrRange;
+  model.f90 = ref::GrazingReflectance::kFilament;
+  return model;
+}
+
 std::string hex(uint64_t h) {
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -115,7 +120,7 @@ std::string hex(uint64_t h) {
 // that are not are named. For every instruction set this CPU has (none but the scalar: nothing
 // to compare, said).
 int lanesMismatches(ReferenceIsa isa, const ref::BrdfModel& model, int64_t count) {
-  const BrdfTermLayout layout = shippedLayout();
+  const BrdfTermLayout layout = test::shippedBrdfLayout();
   const auto samples = generateSamples(defaultSweep(), 0, count);
   const auto records = syntheticRecords(samples, layout, model);
   const BlockValueLayout where(layout);
@@ -163,11 +168,7 @@ int lanesMismatches(ReferenceIsa isa, const ref::BrdfModel& model, int64_t count
 TEST(ReferenceLanes, EveryInstructionSetIsTheScalarReferenceBitForBit) {
   const auto isas = availableReferenceIsas();
   if (isas.size() == 1) GTEST_SKIP() << "this CPU (or build) has no SIMD lanes for the reference";
-  ref::BrdfModel filament;
-  filament.geometry = ref::GeometryModel::kSmithGgxHeightCorrelated;
-  filament.diffuse = ref::DiffuseModel::kBurleyAlpha;
-  filament.falloff = ref::LightFalloff::kKhrRange;
-  filament.f90 = ref::GrazingReflectance::kFilament;
+  const ref::BrdfModel filament = filamentModel();
   for (ReferenceIsa isa : isas) {
     if (isa == ReferenceIsa::kScalar) continue;
     EXPECT_EQ(lanesMismatches(isa, ref::BrdfModel{}, 20000), 0) << name(isa);
@@ -189,15 +190,8 @@ TEST(ReferenceDigest, TheShippedModelOverTheDefaultSweepIsTheRecordedOne) {
   EXPECT_EQ(hex(referenceDigest(ref::BrdfModel{}, defaultSweep().count)), "524ca9134889b958");
 }
 
-// Filament's choices: the height-correlated visibility, Burley on alpha, KHR's range window and
-// the f90 of Lagarde.
 TEST(ReferenceDigest, FilamentsModelIsTheRecordedOne) {
-  ref::BrdfModel model;
-  model.geometry = ref::GeometryModel::kSmithGgxHeightCorrelated;
-  model.diffuse = ref::DiffuseModel::kBurleyAlpha;
-  model.falloff = ref::LightFalloff::kKhrRange;
-  model.f90 = ref::GrazingReflectance::kFilament;
-  EXPECT_EQ(hex(referenceDigest(model, 20000)), "d18b8aaf3847a566");
+  EXPECT_EQ(hex(referenceDigest(filamentModel(), 20000)), "d18b8aaf3847a566");
 }
 
 // LearnOpenGL's and Unreal's: the IBL remap of k, the Fresnel-weighted Lambert, the inverse square

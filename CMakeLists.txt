@@ -115,7 +115,8 @@ pbrcheck_library(pbrcheck_check check/stage.cpp check/result.cpp check/mutant.cp
                  check/dfg_oracles.cpp check/ibl_stage.cpp check/chi2.cpp check/frame_check.cpp
                  check/frame_stage.cpp check/bake_stage.cpp check/validate.cpp
                  check/brdf_mapping.cpp check/brdf_glue.cpp check/exact_sum.cpp check/shard.cpp
-                 check/merge.cpp check/reference_block.cpp check/error_bins.cpp)
+                 check/merge.cpp check/reference_block.cpp check/error_bins.cpp
+                 check/value_measures.cpp)
 target_include_directories(pbrcheck_check PRIVATE ${PCG_INCLUDE_DIR})
 # The bounded reference in SIMD lanes (xsimd), one file per instruction set, each compiled for its
 # set alone and called only where the CPU has it (check/reference_block.cpp). -ffp-contract=off and

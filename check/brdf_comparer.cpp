@@ -19,6 +19,7 @@ namespace {
 using G = ref::GlslFloat;
 
 constexpr int kMaxComponents = 16;
+static_assert(kMaxRowValues >= kReferenceBlock * kMaxComponents);
 constexpr int kMaxValues = 64;  // of one configuration, every row's components
 
 // One accumulator per row (an approximated row's measures it against the exact model, without
@@ -100,9 +101,22 @@ void compareAround(int64_t i, BrdfTermInputs in, const glm::vec4* record,
       addRow(i, t, layout, gpu, ref, acc[t]);
 }
 
+double profileNoV(const BrdfSample& s) {
+  return std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
+}
+
 void setProfileContext(const BrdfSample& s, std::vector<TermAccumulator>& acc) {
-  const double NoV = std::clamp(glm::dot(glm::dvec3(s.N), glm::dvec3(s.V)), 0.0, 1.0);
+  const double NoV = profileNoV(s);
   for (auto& a : acc) a.setProfileContext(s.color_roughness.w, NoV);
+}
+
+// The same for one accumulator, with the error profiles' bins of the configuration.
+void setProfileContext(const BrdfSample& s, TermAccumulator& acc, int8_t& roughness_bin,
+                       int8_t& NoV_bin) {
+  const double NoV = profileNoV(s);
+  acc.setProfileContext(s.color_roughness.w, NoV);
+  roughness_bin = static_cast<int8_t>(profileBin(s.color_roughness.w));
+  NoV_bin = static_cast<int8_t>(profileBin(NoV));
 }
 
 // Configuration i of a shader with approximated rows, around them (compareAround).
@@ -147,32 +161,42 @@ void compareExactBlock(int64_t first, const BrdfSample* s, const glm::vec4* reco
   }
   G values[kReferenceBlock * kMaxValues];
   referenceBlock(samples, records, n, layout, model, needs, where, values);
-  float gpu[kMaxComponents];
+  int8_t roughness_bin[kReferenceBlock], NoV_bin[kReferenceBlock];
   for (int j = 0; j < n; ++j) {
     const int64_t i = first + j;
     if (!regular[j]) {
       checkRobustness(i, records[j], layout, acc.back());
       continue;
     }
-    setProfileContext(*samples[j], acc);
+    setProfileContext(*samples[j], acc.back(), roughness_bin[j], NoV_bin[j]);
     if (cache.record_into) cache.record_into->storeRecord(i, records[j]);
-    const bool lit = records[j][layout.vectors_slot][0] > 0.0f;  // the GPU's NoL
-    for (size_t t = 0; t < rows; ++t) {
-      if (t < cache.unchanged.size() && cache.unchanged[t]) continue;
-      const BrdfTerm& term = *layout.terms[t];
+  }
+  RowValues row;
+  for (size_t t = 0; t < rows; ++t) {
+    if (t < cache.unchanged.size() && cache.unchanged[t]) continue;
+    const BrdfTerm& term = *layout.terms[t];
+    const size_t components = term.components.size();
+    row.n = 0;
+    for (int j = 0; j < n; ++j) {
+      if (!regular[j]) continue;
+      const int64_t i = first + j;
       const glm::vec4* slots = records[j] + layout.first_slot[t];
-      for (size_t k = 0; k < term.components.size(); ++k) gpu[k] = slots[k / 4][k % 4];
-      if (reused[static_cast<size_t>(j)][t]) {
-        if (cache.reuse->compared(i, t))
-          addRow(i, t, layout, gpu, cache.reuse->values(i, t), acc[t]);
-        continue;
-      }
-      // A BRDF lobe is compared on its domain only, where the GPU's NoL > 0.
-      const bool compared = !term.brdf_domain || lit;
       const G* ref = values + static_cast<size_t>(j) * where.per_configuration + where.first[t];
-      if (compared) addRow(i, t, layout, gpu, ref, acc[t]);
-      if (cache.record_into) cache.record_into->storeRow(i, t, compared, gpu, ref);
+      // A BRDF lobe is compared on its domain only, where the GPU's NoL > 0.
+      bool compared = !term.brdf_domain || records[j][layout.vectors_slot][0] > 0.0f;
+      if (reused[static_cast<size_t>(j)][t]) {
+        compared = cache.reuse->compared(i, t);
+        ref = cache.reuse->values(i, t);
+      } else if (cache.record_into) {
+        float gpu[kMaxComponents];
+        for (size_t k = 0; k < components; ++k) gpu[k] = slots[k / 4][k % 4];
+        cache.record_into->storeRow(i, t, compared, gpu, ref);
+      }
+      if (!compared) continue;
+      for (size_t k = 0; k < components; ++k)
+        row.push(i, static_cast<int>(k), slots[k / 4][k % 4], ref[k], roughness_bin[j], NoV_bin[j]);
     }
+    acc[t].add(row);
   }
 }
 

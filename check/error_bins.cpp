@@ -7,20 +7,23 @@
 #include <cstdint>
 
 namespace pbrcheck::check {
-namespace {
 
-constexpr int kTableBits = 8;
-constexpr size_t kTable = size_t{1} << kTableBits;
-constexpr double kLog10Of2 = 0.30102999566398119521;
-// Where the approximate position must lie from an integer for its floor to be the exact one's.
-constexpr double kEdgeMargin = 1e-3;
-
+namespace detail {
 // log2(1 + i/256), i = 0 ... 256 (at load: no guard on each use).
-const std::array<double, kTable + 1> kLog2Table = [] {
-  std::array<double, kTable + 1> t{};
-  for (size_t i = 0; i <= kTable; ++i) t[i] = std::log2(1.0 + static_cast<double>(i) / kTable);
+const std::array<double, kLog2TableSize + 1> kLog2Table = [] {
+  std::array<double, kLog2TableSize + 1> t{};
+  for (size_t i = 0; i <= kLog2TableSize; ++i)
+    t[i] = std::log2(1.0 + static_cast<double>(i) / kLog2TableSize);
   return t;
 }();
+}  // namespace detail
+
+namespace {
+
+using detail::kEdgeMargin;
+using detail::kLog10Of2;
+using detail::kLog2Table;
+using detail::kLog2TableBits;
 
 // log10 of a normal, finite r > 0: its exponent plus log2(1 + f) of its mantissa, linear between
 // the table's points (at most h^2 / 8 max|d^2/df^2 log2(1 + f)| = 2.8e-6 off in log2, h = 1/256).
@@ -28,9 +31,9 @@ double approximateLog10(double r) {
   const auto bits = std::bit_cast<uint64_t>(r);
   const int exponent = static_cast<int>(bits >> 52) - 1023;
   const uint64_t mantissa = bits & ((uint64_t{1} << 52) - 1);
-  const size_t i = static_cast<size_t>(mantissa >> (52 - kTableBits));
+  const size_t i = static_cast<size_t>(mantissa >> (52 - kLog2TableBits));
   // Through int64_t: SSE2 converts a signed integer in one instruction, an unsigned in several.
-  const auto low = static_cast<int64_t>(mantissa & ((uint64_t{1} << (52 - kTableBits)) - 1));
+  const auto low = static_cast<int64_t>(mantissa & ((uint64_t{1} << (52 - kLog2TableBits)) - 1));
   const double d = static_cast<double>(low) * 0x1p-44;
   const auto& t = kLog2Table;
   return (exponent + t[i] + (t[i + 1] - t[i]) * d) * kLog10Of2;

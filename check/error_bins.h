@@ -2,6 +2,7 @@
 // bins per decade above 10^e0, bin 1 for everything below and `last` for everything above.
 #pragma once
 
+#include <array>
 #include <cstddef>
 
 namespace pbrcheck::check {
@@ -19,5 +20,15 @@ size_t errorBinByLog10(double r, const ErrorBins& bins);
 // exponent and a table of log2(1 + i/256) interpolated (error below 6e-5 of a bin, against
 // glibc's log10 within 2 ULP, 10^-12 of a bin), and by log10 near an edge, so always the same bin.
 size_t errorBin(double r, const ErrorBins& bins);
+
+namespace detail {
+// errorBin's approximation, for its SIMD lanes (check/measure_lanes.h).
+inline constexpr int kLog2TableBits = 8;
+inline constexpr size_t kLog2TableSize = size_t{1} << kLog2TableBits;
+inline constexpr double kLog10Of2 = 0.30102999566398119521;
+// Where the approximate position must lie from an integer for its floor to be the exact one's.
+inline constexpr double kEdgeMargin = 1e-3;
+extern const std::array<double, kLog2TableSize + 1> kLog2Table;  // log2(1 + i / 256)
+}  // namespace detail
 
 }  // namespace pbrcheck::check

@@ -1,4 +1,6 @@
-// referenceBlock in the lanes of avx2 (check/reference_lanes.h).
+// referenceBlock and measureRow in the lanes of avx2 (check/reference_lanes.h,
+// check/measure_lanes.h).
+#include "check/measure_lanes.h"
 #include "check/reference_lanes.h"
 
 namespace pbrcheck::check::detail {
@@ -8,6 +10,10 @@ void referenceBlockAvx2(const BrdfSample* const* s, const glm::vec4* const* reco
                         const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
                         ref::GlslFloat* values) {
   referenceBlockInLanes<xsimd::avx2>(s, record, n, layout, model, rows, where, values);
+}
+
+int measureRowAvx2(const RowValues& in, bool with_bias, RowMeasures& out) {
+  return measureRowInLanes<xsimd::avx2>(in, with_bias, out);
 }
 
 }  // namespace pbrcheck::check::detail

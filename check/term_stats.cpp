@@ -19,10 +19,15 @@ int64_t ulpDistance(float a, float b) {
 
 TermAccumulator::TermAccumulator(std::string term, std::vector<std::string> components,
                                  bool check_bias)
-    : histogram_(static_cast<size_t>((kMaxExponent - kMinExponent) * kBinsPerDecade + 2), 0) {
+    : histogram_(kRelativeErrorBins.last + 1, 0) {
   s_.term = std::move(term);
   s_.components = std::move(components);
   s_.bias.checked = check_bias;
+}
+
+int profileBin(double x) {
+  if (!std::isfinite(x)) return -1;
+  return std::clamp(static_cast<int>(x * ErrorProfile::kBins), 0, ErrorProfile::kBins - 1);
 }
 
 double TermStats::closeness() const {
@@ -31,19 +36,9 @@ double TermStats::closeness() const {
 
 namespace {
 
-bool sameNonFinite(double gpu, double ref) {
-  if (std::isnan(ref)) return std::isnan(gpu);
-  return gpu == ref;  // same-signed infinity
-}
-
 // The worse of two values by one measure of their error (&WorstValue::ratio, ::relative, ...).
 void keepWorse(WorstValue& mine, const WorstValue& other, double WorstValue::*error) {
   if (mine.sample < 0 || other.*error > mine.*error) mine = other;
-}
-
-int profileBin(double x) {
-  if (!std::isfinite(x)) return -1;
-  return std::clamp(static_cast<int>(x * ErrorProfile::kBins), 0, ErrorProfile::kBins - 1);
 }
 
 void initProfile(ErrorProfile& p) {
@@ -79,28 +74,116 @@ void TermAccumulator::setProfileContext(double roughness, double NoV) {
   NoV_bin_ = profileBin(NoV);
 }
 
-void TermAccumulator::addToBias(double gpu, const ref::GlslFloat& r) {
-  if (!s_.bias.checked) return;  // the IBL and frame rows: no work for a statistic not kept
-  // Every operation allows kRoundingBias: no value's bias bound is below it.
-  const double beta = std::max(r.bias / std::abs(r.value), ref::kRoundingBias);
-  const bool kept = std::abs(r.value) >= kRelativeErrorFloor && beta <= kBiasConditionLimit;
-  const double e = (gpu - r.value) / r.value, w = 1.0 / beta;
-  // A value left out adds -0.0, the exact identity of +: x + -0.0 is x, bit for bit, for every x
-  // (+0.0 and -0.0 too), so the sums are those of the kept values alone, without a branch that
-  // the data would mispredict.
-  const auto kept_or_none = [kept](double x) { return kept ? x : -0.0; };
-  bias_values_ += kept ? 1 : 0;
-  added_[kW] += kept_or_none(w);
-  added_[kWE] += kept_or_none(w * e);
-  added_[kW2] += kept_or_none(w * w);
-  added_[kW2E] += kept_or_none(w * w * e);
-  added_[kW2E2] += kept_or_none(w * w * e * e);
-  added_[kWBeta] += kept_or_none(w * beta);
+double TermAccumulator::add(int64_t sample, int component, float gpu, ref::GlslFloat r) {
+  const ValueMeasure m = measureValue(gpu, r, s_.bias.checked);
+  if (s_.bias.checked && m.finite) {  // the IBL and frame rows: no work for a statistic not kept
+    bias_values_ += m.kept ? 1 : 0;
+    for (size_t t = 0; t < kSums; ++t) added_[t] += m.bias_terms[t];
+  }
+  accumulateError(sample, component, gpu, r.value, std::isnan(r.bound) ? INFINITY : r.bound, m,
+                  roughness_bin_, NoV_bin_);
+  return m.ratio;
 }
 
-double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::GlslFloat r) {
-  const double gpu = gpu_f;
-  if (std::isnan(r.bound)) r.bound = INFINITY;  // no bound known: never a failure, counted below
+void TermAccumulator::add(const RowValues& values) {
+  RowMeasures measures;
+  measureRow(values, s_.bias.checked, measures);
+  if (s_.bias.checked) addToBias(values.n, measures);
+  addToCounts(values, measures);
+  if (outcome_only_) return;
+  for (int v = 0; v < values.n; ++v) ++histogram_[static_cast<size_t>(measures.bin[v])];
+  keepWorst(values, measures.ratio, &WorstValue::ratio, s_.worst, measures);
+  keepWorst(values, measures.relative, &WorstValue::relative, s_.worst_relative, measures);
+  keepWorst(values, measures.absolute, &WorstValue::absolute, s_.worst_absolute, measures);
+  addRowToProfile(s_.by_roughness, values.roughness_bin, values.n, measures);
+  addRowToProfile(s_.by_NoV, values.NoV_bin, values.n, measures);
+}
+
+// What add() of each value in turn does, each statistic in its own loop over the values, in
+// their order, with its state in registers.
+void TermAccumulator::addToBias(int n, const RowMeasures& m) {
+  std::array<double, kSums> sums = added_;  // a non-finite value's terms are -0.0, the identity
+  for (int v = 0; v < n; ++v)
+    for (size_t t = 0; t < kSums; ++t) sums[t] += m.bias_terms[t][v];
+  added_ = sums;
+  bias_values_ += m.summary.kept;
+}
+
+void TermAccumulator::addToCounts(const RowValues& in, const RowMeasures& m) {
+  int64_t samples = samples_, last = last_sample_, max_ulp = s_.max_ulp;
+  for (int v = 0; v < in.n; ++v) {
+    samples += in.sample[v] != last ? 1 : 0;
+    last = in.sample[v];
+    const double r = std::abs(in.value[v]);
+    if (m.finite[v] && r >= kRelativeErrorFloor && r < 3.4e38)
+      max_ulp = std::max(
+          max_ulp, ulpDistance(static_cast<float>(in.gpu[v]), static_cast<float>(in.value[v])));
+  }
+  samples_ = samples;
+  last_sample_ = last;
+  const RowSummary& sum = m.summary;
+  s_.values += in.n;
+  s_.gpu_nan += sum.gpu_nan;
+  s_.gpu_inf += sum.gpu_inf;
+  s_.ref_nan += sum.ref_nan;
+  s_.ref_inf += sum.ref_inf;
+  s_.unbounded += sum.unbounded;
+  s_.failures += sum.failures;
+  s_.max_bound_ratio = std::max(s_.max_bound_ratio, sum.max_ratio);
+  if (outcome_only_) {  // the relative error of a non-finite pair only (add())
+    s_.max_relative = std::max(s_.max_relative, sum.max_relative_non_finite);
+    return;
+  }
+  s_.max_ulp = max_ulp;
+  s_.max_relative = std::max(s_.max_relative, sum.max_relative);
+  s_.max_absolute = std::max(s_.max_absolute, sum.max_absolute_finite);
+}
+
+// The first value whose `error` exceeds the worst's so far and every one's before it.
+void TermAccumulator::keepWorst(const RowValues& in, const double* error,
+                                double WorstValue::*measure, WorstValue& worst,
+                                const RowMeasures& m) {
+  bool any = worst.sample >= 0;
+  double largest = any ? worst.*measure : 0.0;
+  int at = -1;
+  for (int v = 0; v < in.n; ++v) {
+    if (any && !(error[v] > largest)) continue;
+    any = true;
+    largest = error[v];
+    at = v;
+  }
+  if (at < 0) return;
+  const auto u = static_cast<size_t>(at);
+  worst = WorstValue{in.sample[u], in.component[u], in.gpu[u],     in.value[u],
+                     in.bound[u],  m.ratio[u],      m.relative[u], m.absolute[u]};
+}
+
+// A run of values in one bin (a configuration's components) updates it once: their measures are
+// never NaN, so the maximum of the run's maxima is the one of each value in turn.
+void TermAccumulator::addRowToProfile(ErrorProfile& p, const int8_t* bins, int n,
+                                      const RowMeasures& m) {
+  for (int v = 0; v < n;) {
+    const int8_t bin = bins[v];
+    double ratio = 0.0, relative = 0.0;
+    int end = v;
+    for (; end < n && bins[end] == bin; ++end) {
+      ratio = std::max(ratio, m.ratio[end]);
+      relative = std::max(relative, m.relative[end]);
+    }
+    if (bin >= 0) {
+      initProfile(p);
+      const auto b = static_cast<size_t>(bin);
+      p.max_ratio[b] = std::max(p.max_ratio[b], ratio);
+      p.max_relative[b] = std::max(p.max_relative[b], relative);
+      p.values[b] += end - v;
+    }
+    v = end;
+  }
+}
+
+void TermAccumulator::accumulateError(int64_t sample, int component, double gpu, double value,
+                                      double bound, const ValueMeasure& m, int roughness_bin,
+                                      int NoV_bin) {
   if (sample != last_sample_) {
     ++samples_;
     last_sample_ = sample;
@@ -108,48 +191,35 @@ double TermAccumulator::add(int64_t sample, int component, float gpu_f, ref::Gls
   ++s_.values;
   if (std::isnan(gpu)) ++s_.gpu_nan;
   if (std::isinf(gpu)) ++s_.gpu_inf;
-  if (std::isnan(r.value)) ++s_.ref_nan;
-  if (std::isinf(r.value)) ++s_.ref_inf;
-  if (!std::isfinite(r.bound)) ++s_.unbounded;
-
-  WorstValue w{sample, component, gpu, r.value, r.bound, 0.0, 0.0};
-  if (!std::isfinite(r.value) || !std::isfinite(gpu)) {
-    const bool agree = !std::isfinite(r.value) && sameNonFinite(gpu, r.value);
-    w.ratio = agree ? 0.0 : INFINITY;
-    w.relative = agree ? 0.0 : INFINITY;
-    w.absolute = agree ? 0.0 : INFINITY;
-  } else {
-    const double err = std::abs(gpu - r.value);
-    const double allowed = kBoundSafetyFactor * r.bound + ref::kFltMin;
-    w.ratio = err / allowed;
-    addToBias(gpu, r);
+  if (std::isnan(value)) ++s_.ref_nan;
+  if (std::isinf(value)) ++s_.ref_inf;
+  if (!std::isfinite(bound)) ++s_.unbounded;
+  if (m.finite) {
     if (outcome_only_) {
-      if (w.ratio > 1.0) ++s_.failures;
-      s_.max_bound_ratio = std::max(s_.max_bound_ratio, w.ratio);
-      return w.ratio;
+      if (m.ratio > 1.0) ++s_.failures;
+      s_.max_bound_ratio = std::max(s_.max_bound_ratio, m.ratio);
+      return;
     }
-    w.relative = err / std::max(std::abs(r.value), kRelativeErrorFloor);
-    w.absolute = err;
-    s_.max_absolute = std::max(s_.max_absolute, err);
-    if (std::abs(r.value) >= kRelativeErrorFloor && std::abs(r.value) < 3.4e38)
-      s_.max_ulp = std::max(s_.max_ulp, ulpDistance(gpu_f, static_cast<float>(r.value)));
+    s_.max_absolute = std::max(s_.max_absolute, m.absolute);
+    if (std::abs(value) >= kRelativeErrorFloor && std::abs(value) < 3.4e38)
+      s_.max_ulp =
+          std::max(s_.max_ulp, ulpDistance(static_cast<float>(gpu), static_cast<float>(value)));
   }
-  if (w.ratio > 1.0) ++s_.failures;
-  s_.max_relative = std::max(s_.max_relative, w.relative);
-  s_.max_bound_ratio = std::max(s_.max_bound_ratio, w.ratio);
-  if (outcome_only_) return w.ratio;
-  // Bin 0 holds the exact zeros; an infinite relative error (a NaN where the reference is finite)
-  // goes to the last.
-  const size_t bin =
-      w.relative > 0.0 ? errorBin(w.relative, {kMinExponent, kBinsPerDecade, histogram_.size() - 1})
-                       : 0;
-  ++histogram_[bin];
-  keepWorse(s_.worst, w, &WorstValue::ratio);
-  keepWorse(s_.worst_relative, w, &WorstValue::relative);
-  keepWorse(s_.worst_absolute, w, &WorstValue::absolute);
-  addToProfile(s_.by_roughness, roughness_bin_, w.ratio, w.relative);
-  addToProfile(s_.by_NoV, NoV_bin_, w.ratio, w.relative);
-  return w.ratio;
+  if (m.ratio > 1.0) ++s_.failures;
+  s_.max_relative = std::max(s_.max_relative, m.relative);
+  s_.max_bound_ratio = std::max(s_.max_bound_ratio, m.ratio);
+  if (outcome_only_) return;
+  ++histogram_[static_cast<size_t>(m.bin)];
+  const auto worst = [&] {
+    return WorstValue{sample, component, gpu, value, bound, m.ratio, m.relative, m.absolute};
+  };
+  if (s_.worst.sample < 0 || m.ratio > s_.worst.ratio) s_.worst = worst();
+  if (s_.worst_relative.sample < 0 || m.relative > s_.worst_relative.relative)
+    s_.worst_relative = worst();
+  if (s_.worst_absolute.sample < 0 || m.absolute > s_.worst_absolute.absolute)
+    s_.worst_absolute = worst();
+  addToProfile(s_.by_roughness, roughness_bin, m.ratio, m.relative);
+  addToProfile(s_.by_NoV, NoV_bin, m.ratio, m.relative);
 }
 
 void TermAccumulator::merge(const TermAccumulator& o) {
@@ -227,7 +297,8 @@ TermStats TermAccumulator::finish() const {
     else if (b == histogram_.size() - 1)
       out.p99_relative = out.max_relative;
     else
-      out.p99_relative = std::pow(10.0, kMinExponent + static_cast<double>(b) / kBinsPerDecade);
+      out.p99_relative = std::pow(10.0, kRelativeErrorBins.min_exponent +
+                                            static_cast<double>(b) / kRelativeErrorBins.per_decade);
     break;
   }
   BiasStats& b = out.bias;

@@ -11,20 +11,10 @@
 #include <vector>
 
 #include "check/exact_sum.h"
+#include "check/value_measures.h"
 #include "reference/glsl_float.h"
 
 namespace pbrcheck::check {
-
-// A GPU value passes when |gpu - ref| <= kBoundSafetyFactor * bound + FLT_MIN, where `bound` is
-// what GLSL 4.60 §4.7.1 lets an fp32 evaluation of the reference's own sequence of operations be
-// off by. The factor 2 allows for a compiler that contracts a*b + c into an fma or reorders a
-// product, which changes the rounding but not its size; the flush-to-zero of denormals is the
-// FLT_MIN. Nothing here is tuned to the GPU at hand.
-inline constexpr double kBoundSafetyFactor = 2.0;
-
-// Relative errors are |gpu - ref| / max(|ref|, kRelativeErrorFloor): values below the floor are
-// measured absolutely, and ULP distances are only counted above it.
-inline constexpr double kRelativeErrorFloor = 1e-6;
 
 struct WorstValue {
   int64_t sample = -1;
@@ -44,6 +34,8 @@ struct ErrorProfile {
   std::vector<int64_t> values;
   bool empty() const { return values.empty(); }
 };
+// The bin of x in [0, 1] (clamped), -1 for a non-finite x: left out of the profile.
+int profileBin(double x);
 
 // The statistical check for small systematic errors (docs/TOLERANCES.md, "Bias"): the mean signed
 // relative error e = (gpu - ref) / ref over a term's well-conditioned values, each weighted by
@@ -52,10 +44,6 @@ struct ErrorProfile {
 // the mean's own standard error. A wrong constant of a few ULP shifts every value one way and
 // fails it, where each value alone stays within its tolerance.
 inline constexpr double kBiasStandardErrors = 6.0;
-// Values whose bias bound exceeds this fraction of themselves (an ill-conditioned point: a clamp
-// at its kink, a cancellation) are left out of the bias statistic; the per-value check covers them.
-inline constexpr double kBiasConditionLimit = 0x1p-16;
-
 struct BiasStats {
   bool checked = false;  // the stage applies it (validate's BRDF rows)
   int64_t values = 0;    // the well-conditioned values it is over
@@ -109,6 +97,8 @@ class TermAccumulator {
   // Returns |gpu - ref| / tolerance (0 where both are the same non-finite value, inf where only
   // one is non-finite).
   double add(int64_t sample, int component, float gpu, ref::GlslFloat ref);
+  // add() of each value of `values` in order, each in the error profiles' bins it names.
+  void add(const RowValues& values);
   // The roughness and NoV of the configuration whose values come next, for the error profiles
   // (values added before any call are left out of them).
   void setProfileContext(double roughness, double NoV);
@@ -131,20 +121,24 @@ class TermAccumulator {
   static TermAccumulator resumed(const TermStats& stats, const AccumulatorState& state);
 
  private:
-  void addToBias(double gpu, const ref::GlslFloat& r);
+  void addToBias(int n, const RowMeasures& m);
+  void addToCounts(const RowValues& in, const RowMeasures& m);
+  static void keepWorst(const RowValues& in, const double* error, double WorstValue::*measure,
+                        WorstValue& worst, const RowMeasures& m);
+  static void addRowToProfile(ErrorProfile& p, const int8_t* bins, int n, const RowMeasures& m);
+  // What add() does with a value's measures (check/value_measures.h) but its bias statistic's.
+  void accumulateError(int64_t sample, int component, double gpu, double value, double bound,
+                       const ValueMeasure& m, int roughness_bin, int NoV_bin);
 
   TermStats s_;
   int64_t samples_ = 0;  // distinct configurations added (they arrive in order)
   int64_t last_sample_ = -1;
-  // Relative errors in bins of 1/kBinsPerDecade decade over [1e-16, 1e4], with a bin for exact
-  // zeros first and one for everything above last: p99 in constant memory, merged by addition.
-  static constexpr int kBinsPerDecade = 64;
-  static constexpr int kMinExponent = -16, kMaxExponent = 4;
-  std::vector<int64_t> histogram_;
+  std::vector<int64_t> histogram_;  // of relative errors, kRelativeErrorBins
   // Sums over the bias statistic's values of w, w e, w^2, w^2 e, w^2 e^2 and w beta: those added
   // here in double, in order, and those merged in, exactly (so that the grouping of the merges,
   // chunks or shards, does not change the sum).
-  enum Sum { kW, kWE, kW2, kW2E, kW2E2, kWBeta, kSums };
+  using Sum = BiasTerm;
+  static constexpr int kSums = kBiasTerms;
   int64_t bias_values_ = 0;
   std::array<double, kSums> added_{};
   std::array<ExactSum, kSums> merged_;

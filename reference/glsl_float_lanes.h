@@ -272,15 +272,52 @@ PBRCHECK_HOT Lanes<A> sqrt(const Lanes<A>& x) {
   return Lanes<A>::withBound(v, prop + spec, lanes::propagateBias(f, x, B(0.0)) + spec);
 }
 
+// powRelativeSpecification (glsl_float.h) of every lane with x > 0 (0 in the others), kept for the
+// last few batches each thread asked for: the reference takes the same power of the same lanes in
+// several rows and forms, as PowMemo keeps it for one configuration. A pure function: the kept
+// value is the computed one, bit for bit.
+template <class A>
+struct PowLanesMemo {
+  using B = xsimd::batch<double, A>;
+  using Bits = xsimd::batch<uint64_t, A>;
+  static constexpr int kEntries = 4;
+  struct Entry {
+    B x_bits_as_double, relative;
+    double y = 0.0;
+    bool valid = false;
+  };
+  Entry entries[kEntries];
+  int next = 0;
+
+  B relative(B x, double y) {
+    const Bits bits = xsimd::bitwise_cast<Bits>(x);
+    for (const Entry& e : entries)
+      if (e.valid && e.y == y && xsimd::all(xsimd::bitwise_cast<Bits>(e.x_bits_as_double) == bits))
+        return e.relative;
+    alignas(64) double xv[B::size], rv[B::size];
+    x.store_aligned(xv);
+    for (size_t j = 0; j < B::size; ++j)
+      rv[j] = xv[j] > 0.0 ? powRelativeSpecificationKept(xv[j], y) : 0.0;
+    Entry& e = entries[next];
+    next = (next + 1) % kEntries;
+    e = {x, B::load_aligned(rv), y, true};
+    return e.relative;
+  }
+};
+template <class A>
+inline thread_local PowLanesMemo<A> t_pow_lanes_memo;
+
 // pow of glsl_float.h: the shaders' constant exponents (the same in every lane) by products in the
-// lanes, any other lane by lane; the library part (powSpecification) lane by lane.
+// lanes, any other lane by lane; the library part (powSpecification) lane by lane, or from the
+// memo where every lane has one exponent.
 template <class A>
 Lanes<A> pow(const Lanes<A>& x, const Lanes<A>& y) {
   using B = typename Lanes<A>::Batch;
   alignas(64) double e[B::size];
   y.value.store_aligned(e);
   const int n = static_cast<int>(e[0]);
-  const bool products = xsimd::all(y.value == B(e[0])) && n == e[0] && n >= 1 && n <= 8;
+  const bool uniform = xsimd::all(y.value == B(e[0]));
+  const bool products = uniform && n == e[0] && n >= 1 && n <= 8;
   const auto f = [&](B t) {
     if (!products) {
       alignas(64) double v[B::size];
@@ -294,12 +331,20 @@ Lanes<A> pow(const Lanes<A>& x, const Lanes<A>& y) {
   };
   const B v = f(x.value);
   const B prop = lanes::propagateMonotone(f, x.value, x.bound, B(0.0));
-  alignas(64) double xv[B::size], vv[B::size], pv[B::size];
-  x.value.store_aligned(xv);
-  v.store_aligned(vv);
-  prop.store_aligned(pv);
-  for (size_t j = 0; j < B::size; ++j) vv[j] = powSpecification(xv[j], e[j], vv[j], pv[j]);
-  const B spec = B::load_aligned(vv);
+  B spec;
+  if (uniform) {
+    // powSpecification: FLT_MIN, plus the relative allowance of v + prop where x > 0.
+    const B relative = t_pow_lanes_memo<A>.relative(x.value, e[0]);
+    spec =
+        B(kFltMin) + xsimd::select(x.value > B(0.0), lanes::scaleBound(relative, v + prop), B(0.0));
+  } else {
+    alignas(64) double xv[B::size], vv[B::size], pv[B::size];
+    x.value.store_aligned(xv);
+    v.store_aligned(vv);
+    prop.store_aligned(pv);
+    for (size_t j = 0; j < B::size; ++j) vv[j] = powSpecification(xv[j], e[j], vv[j], pv[j]);
+    spec = B::load_aligned(vv);
+  }
   return Lanes<A>::withBound(v, prop + spec, lanes::propagateBias(f, x, B(0.0)) + spec);
 }
 

@@ -21,6 +21,7 @@ pbrcheck_test(gpu_context_test gpu_context_test.cpp)
 pbrcheck_test(sweep_test sweep_test.cpp)
 pbrcheck_test(term_stats_test term_stats_test.cpp)
 pbrcheck_test(error_bins_test error_bins_test.cpp)
+pbrcheck_test(value_measures_test value_measures_test.cpp)
 pbrcheck_test(exact_sum_test exact_sum_test.cpp)
 pbrcheck_test(shard_test shard_test.cpp)
 pbrcheck_test(stage_test stage_test.cpp)
@@ -162,7 +163,7 @@ add_dependencies(driver_cli_test pbrcheck)
 # AddressSanitizer + UndefinedBehaviorSanitizer, docs/TESTING.md, "Sanitizers and fuzzing").
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test
     white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test exact_sum_test
-    shard_test chi2_test
+    shard_test chi2_test value_measures_test
     scene_test mesh_test textures_test bench_compare_test paired_ratio_test median_interval_test change_points_test
     results_store_test run_select_test history_command_test dfg_test cubemap_test irradiance_test
     environment_test image_io_test image_channels_test progress_test stage_test result_json_test brdf_terms_test

@@ -1,0 +1,168 @@
+// measureRow (check/value_measures.h) in SIMD lanes: measureValue's operations on a batch of values
+// at once, in the same order, a branch there a per-lane select here, std::max's semantics kept
+// ((a < b) ? b : a). The histogram bin is errorBin's approximation (check/error_bins.cpp) with the
+// table read by a gather; a value within the margin of a bin's edge, or subnormal or infinite,
+// takes errorBin itself. Included by the files compiled for one instruction set each
+// (check/reference_lanes_*.cpp).
+#pragma once
+
+#include <xsimd/xsimd.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <type_traits>
+
+#include "check/value_measures.h"
+
+namespace pbrcheck::check::detail {
+
+template <class Arch>
+struct MeasureLanes {
+  using B = xsimd::batch<double, Arch>;
+  using I = xsimd::batch<uint64_t, Arch>;
+  using Index = xsimd::batch<int64_t, Arch>;
+  using M = xsimd::batch_bool<double, Arch>;
+  static constexpr int kLanes = static_cast<int>(B::size);
+  static_assert(std::is_same_v<Arch, xsimd::avx2> || std::is_same_v<Arch, xsimd::avx512f>);
+
+  static B stdMax(B a, B b) { return xsimd::select(a < b, b, a); }
+  static M isFinite(B x) { return xsimd::abs(x) < B(INFINITY); }
+  static M isNan(B x) { return xsimd::isnan(x); }  // not x != x: xsimd's != is ordered
+  // Bit j set where lane j is.
+  static uint64_t bits(M m) {
+    if constexpr (std::is_same_v<Arch, xsimd::avx512f>)
+      return static_cast<__mmask8>(m);
+    else
+      return static_cast<uint64_t>(_mm256_movemask_pd(m));
+  }
+  static B fromBits(I i) { return xsimd::bitwise_cast<B>(i); }
+  static I toBits(B x) { return xsimd::bitwise_cast<I>(x); }
+
+  // errorBin(r) where the approximation decides it; `exact` marks the lanes that need errorBin.
+  static B bin(B r, const ErrorBins& bins, M& exact) {
+    const I bits = toBits(r);
+    // The exponent and the mantissa's low bits as doubles without a conversion: 2^52 + e - (2^52 +
+    // 1023), and 1 + low 2^-44 - 1, both exact.
+    const I biased = bits >> 52;
+    const B exponent = fromBits(biased | I(0x4330000000000000)) - B(0x1p52 + 1023.0);
+    const I index = (bits >> (52 - kLog2TableBits)) & I(uint64_t{kLog2TableSize - 1});
+    const I low = bits & I((uint64_t{1} << (52 - kLog2TableBits)) - 1);
+    const B d = fromBits((low << kLog2TableBits) | I(0x3ff0000000000000)) - B(1.0);
+    const B t0 = B::gather(kLog2Table.data(), xsimd::bitwise_cast<Index>(index));
+    const B t1 = B::gather(kLog2Table.data() + 1, xsimd::bitwise_cast<Index>(index));
+    const B log10 = (exponent + t0 + (t1 - t0) * d) * B(kLog10Of2);
+    const B q = B(1.0) + (log10 - B(static_cast<double>(bins.min_exponent))) *
+                             B(static_cast<double>(bins.per_decade));
+    const auto last = static_cast<double>(bins.last);
+    const M below = q<B(1.0 - kEdgeMargin), above = q> B(last + kEdgeMargin);
+    const B n = xsimd::floor(q), f = q - n;
+    const M edge = (f < B(kEdgeMargin)) || (f > B(1.0 - kEdgeMargin));
+    const M normal = (r >= B(0x1p-1022)) && (r < B(INFINITY));
+    exact = (r > B(0.0)) && (!normal || (!below && !above && edge));
+    return xsimd::select(r > B(0.0), xsimd::select(below, B(1.0), xsimd::select(above, B(last), n)),
+                         B(0.0));
+  }
+
+  // RowSummary in lanes: counts (exact in double) and maxima.
+  struct Summary {
+    B gpu_nan = B(0.0), gpu_inf = B(0.0), ref_nan = B(0.0), ref_inf = B(0.0), unbounded = B(0.0),
+      failures = B(0.0), kept = B(0.0);
+    B max_ratio = B(0.0), max_relative = B(0.0), max_relative_non_finite = B(0.0),
+      max_absolute_finite = B(0.0);
+    static B count(M m) { return xsimd::select(m, B(1.0), B(0.0)); }
+    RowSummary reduced() const {
+      alignas(64) double lanes[11][kLanes];
+      const B* all[11] = {&gpu_nan,
+                          &gpu_inf,
+                          &ref_nan,
+                          &ref_inf,
+                          &unbounded,
+                          &failures,
+                          &kept,
+                          &max_ratio,
+                          &max_relative,
+                          &max_relative_non_finite,
+                          &max_absolute_finite};
+      for (int k = 0; k < 11; ++k) all[k]->store_aligned(lanes[k]);
+      RowSummary r;
+      int64_t* counts[7] = {&r.gpu_nan,   &r.gpu_inf,  &r.ref_nan, &r.ref_inf,
+                            &r.unbounded, &r.failures, &r.kept};
+      double* maxima[4] = {&r.max_ratio, &r.max_relative, &r.max_relative_non_finite,
+                           &r.max_absolute_finite};
+      for (int j = 0; j < kLanes; ++j) {
+        for (int k = 0; k < 7; ++k) *counts[k] += static_cast<int64_t>(lanes[k][j]);
+        for (int k = 0; k < 4; ++k) *maxima[k] = std::max(*maxima[k], lanes[7 + k][j]);
+      }
+      return r;
+    }
+  };
+
+  static void measure(const RowValues& in, int v, bool with_bias, RowMeasures& out, Summary& sum) {
+    const auto u = static_cast<size_t>(v);
+    const B gpu = B::load_aligned(in.gpu + u), value = B::load_aligned(in.value + u);
+    const B bound = B::load_aligned(in.bound + u), bias = B::load_aligned(in.bias + u);
+    const M finite = isFinite(value) && isFinite(gpu);
+    // Both NaN, or the same infinity.
+    const M agree =
+        !isFinite(value) && ((isNan(value) && isNan(gpu)) || (!isNan(value) && gpu == value));
+    const B non_finite = xsimd::select(agree, B(0.0), B(INFINITY));
+    const B err = xsimd::abs(gpu - value), abs_value = xsimd::abs(value);
+    const B ratio = err / (B(kBoundSafetyFactor) * bound + B(ref::kFltMin));
+    const B relative =
+        xsimd::select(finite, err / stdMax(abs_value, B(kRelativeErrorFloor)), non_finite);
+    const B measured_ratio = xsimd::select(finite, ratio, non_finite);
+    measured_ratio.store_aligned(out.ratio + u);
+    relative.store_aligned(out.relative + u);
+    xsimd::select(finite, err, non_finite).store_aligned(out.absolute + u);
+
+    const B beta = stdMax(bias / abs_value, B(ref::kRoundingBias));
+    const M kept = finite && (abs_value >= B(kRelativeErrorFloor)) &&
+                   (beta <= B(kBiasConditionLimit)) && M(with_bias);
+    const B e = (gpu - value) / value, w = B(1.0) / beta;
+    const B w2 = w * w, w2e = w2 * e;
+    const B terms[kBiasTerms] = {w, w * e, w2, w2e, w2e * e, w * beta};
+    for (int t = 0; t < kBiasTerms; ++t)
+      xsimd::select(kept, terms[t], B(-0.0)).store_aligned(out.bias_terms[t] + u);
+
+    sum.gpu_nan += Summary::count(isNan(gpu));
+    sum.gpu_inf += Summary::count(xsimd::abs(gpu) == B(INFINITY));
+    sum.ref_nan += Summary::count(isNan(value));
+    sum.ref_inf += Summary::count(abs_value == B(INFINITY));
+    sum.unbounded += Summary::count(!isFinite(bound));
+    sum.failures += Summary::count(measured_ratio > B(1.0));
+    sum.kept += Summary::count(kept);
+    sum.max_ratio = stdMax(sum.max_ratio, measured_ratio);
+    sum.max_relative = stdMax(sum.max_relative, relative);
+    sum.max_relative_non_finite = xsimd::select(finite, sum.max_relative_non_finite,
+                                                stdMax(sum.max_relative_non_finite, relative));
+    sum.max_absolute_finite =
+        xsimd::select(finite, stdMax(sum.max_absolute_finite, err), sum.max_absolute_finite);
+
+    M exact;
+    alignas(64) double bins[kLanes];
+    bin(relative, kRelativeErrorBins, exact).store_aligned(bins);
+    const uint64_t finite_lanes = bits(finite), kept_lanes = bits(kept);
+    for (int j = 0; j < kLanes; ++j) {
+      out.bin[u + j] = static_cast<int32_t>(bins[j]);
+      out.finite[u + j] = (finite_lanes >> j) & 1;
+      out.kept[u + j] = (kept_lanes >> j) & 1;
+    }
+    for (uint64_t near_edge = bits(exact); near_edge != 0; near_edge &= near_edge - 1) {
+      const auto j = static_cast<size_t>(__builtin_ctzll(near_edge));
+      out.bin[u + j] = static_cast<int32_t>(errorBin(out.relative[u + j], kRelativeErrorBins));
+    }
+  }
+};
+
+// The values [0, n - n % lanes) of `in`; returns how many.
+template <class Arch>
+int measureRowInLanes(const RowValues& in, bool with_bias, RowMeasures& out) {
+  constexpr int kLanes = MeasureLanes<Arch>::kLanes;
+  const int whole = in.n - in.n % kLanes;
+  typename MeasureLanes<Arch>::Summary sum;
+  for (int v = 0; v < whole; v += kLanes) MeasureLanes<Arch>::measure(in, v, with_bias, out, sum);
+  out.summary = sum.reduced();
+  return whole;
+}
+
+}  // namespace pbrcheck::check::detail

@@ -1,0 +1,124 @@
+// The measures of a value's error that an equivalence row accumulates (check/term_stats.h): its
+// err/tol ratio, relative and absolute error, histogram bin and its terms of the bias statistic,
+// for one value (measureValue) or for one row's values of a block of configurations at once
+// (measureRow: in the SIMD lanes of check/measure_lanes.h where the CPU has them, bit for bit
+// measureValue's for every value). The accumulator then takes them in order.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "check/error_bins.h"
+#include "reference/glsl_float.h"
+
+namespace pbrcheck::check {
+
+// A GPU value passes when |gpu - ref| <= kBoundSafetyFactor * bound + FLT_MIN, where `bound` is
+// what GLSL 4.60 §4.7.1 lets an fp32 evaluation of the reference's own sequence of operations be
+// off by. The factor 2 allows for a compiler that contracts a*b + c into an fma or reorders a
+// product, which changes the rounding but not its size; the flush-to-zero of denormals is the
+// FLT_MIN. Nothing here is tuned to the GPU at hand.
+inline constexpr double kBoundSafetyFactor = 2.0;
+
+// Relative errors are |gpu - ref| / max(|ref|, kRelativeErrorFloor): values below the floor are
+// measured absolutely, and ULP distances are only counted above it.
+inline constexpr double kRelativeErrorFloor = 1e-6;
+
+// Values whose bias bound exceeds this fraction of themselves (an ill-conditioned point: a clamp
+// at its kink, a cancellation) are left out of the bias statistic; the per-value check covers them.
+inline constexpr double kBiasConditionLimit = 0x1p-16;
+
+// Relative errors in bins of 1/64 decade over [1e-16, 1e4], with a bin for exact zeros first and
+// one for everything above last: the p99 in constant memory, merged by addition.
+inline constexpr ErrorBins kRelativeErrorBins{-16, 64, (4 - -16) * 64 + 1};
+
+// The bias statistic's terms of one value (docs/TOLERANCES.md, "Bias"): w, w e, w^2, w^2 e, w^2 e^2
+// and w beta, for e = (gpu - ref) / ref and w = 1 / beta, beta its relative bias bound.
+enum BiasTerm { kW, kWE, kW2, kW2E, kW2E2, kWBeta, kBiasTerms };
+
+struct ValueMeasure {
+  double ratio;     // |gpu - ref| / allowed (0 where both are the same non-finite value, else inf)
+  double relative;  // |gpu - ref| / max(|ref|, floor), with ratio's non-finite cases
+  double absolute;  // |gpu - ref|, the same
+  int32_t bin;      // of `relative` among kRelativeErrorBins (0: exact)
+  bool finite;      // both values finite
+  bool kept;        // in the bias statistic (finite, well-conditioned, the row checks bias)
+  std::array<double, kBiasTerms> bias_terms;  // -0.0 where not kept: the identity of +
+};
+
+// `bound` NaN (no bound known) is taken as infinite.
+ValueMeasure measureValue(float gpu, const ref::GlslFloat& ref, bool with_bias);
+
+// One row's values for a block of configurations, in the order the accumulator takes them.
+inline constexpr int kMaxRowValues = 128;
+struct RowValues {
+  int n = 0;
+  alignas(64) double gpu[kMaxRowValues];
+  alignas(64) double value[kMaxRowValues];
+  alignas(64) double bound[kMaxRowValues];  // NaN made infinite
+  alignas(64) double bias[kMaxRowValues];
+  int64_t sample[kMaxRowValues];
+  int32_t component[kMaxRowValues];
+  int8_t roughness_bin[kMaxRowValues], NoV_bin[kMaxRowValues];  // the error profiles' (-1: none)
+
+  void push(int64_t i, int k, float g, const ref::GlslFloat& r, int8_t roughness, int8_t NoV) {
+    const auto v = static_cast<size_t>(n++);
+    gpu[v] = g;
+    value[v] = r.value;
+    bound[v] = std::isnan(r.bound) ? INFINITY : r.bound;
+    bias[v] = r.bias;
+    sample[v] = i;
+    component[v] = k;
+    roughness_bin[v] = roughness;
+    NoV_bin[v] = NoV;
+  }
+};
+
+// What a row's values add to the accumulator's counts and maxima, which no order changes (every
+// measure is +0, positive or +inf, never NaN, so that their maxima are the same in any order).
+struct RowSummary {
+  int64_t gpu_nan = 0, gpu_inf = 0, ref_nan = 0, ref_inf = 0, unbounded = 0, failures = 0, kept = 0;
+  double max_ratio = 0.0;
+  double max_relative = 0.0, max_relative_non_finite = 0.0;  // of every value, of the non-finite
+  double max_absolute_finite = 0.0;
+  void add(double gpu, double value, double bound, const ValueMeasure& m);
+};
+
+struct RowMeasures {
+  RowSummary summary;
+  alignas(64) double ratio[kMaxRowValues];
+  alignas(64) double relative[kMaxRowValues];
+  alignas(64) double absolute[kMaxRowValues];
+  alignas(64) double bias_terms[kBiasTerms][kMaxRowValues];
+  int32_t bin[kMaxRowValues];
+  bool finite[kMaxRowValues], kept[kMaxRowValues];
+
+  ValueMeasure operator[](int v) const {
+    const auto u = static_cast<size_t>(v);
+    ValueMeasure m{ratio[u], relative[u], absolute[u], bin[u], finite[u], kept[u], {}};
+    for (int t = 0; t < kBiasTerms; ++t) m.bias_terms[t] = bias_terms[t][u];
+    return m;
+  }
+  void set(int v, const ValueMeasure& m) {
+    const auto u = static_cast<size_t>(v);
+    ratio[u] = m.ratio;
+    relative[u] = m.relative;
+    absolute[u] = m.absolute;
+    bin[u] = m.bin;
+    finite[u] = m.finite;
+    kept[u] = m.kept;
+    for (int t = 0; t < kBiasTerms; ++t) bias_terms[t][u] = m.bias_terms[t];
+  }
+};
+
+// measureValue of every value of `in`, by the instruction set the reference uses
+// (check/reference_block.h: referenceIsa()).
+void measureRow(const RowValues& in, bool with_bias, RowMeasures& out);
+
+namespace detail {
+// The lanes' implementations (check/measure_lanes.h), where built: values [0, n - n % lanes).
+int measureRowAvx2(const RowValues& in, bool with_bias, RowMeasures& out);
+int measureRowAvx512(const RowValues& in, bool with_bias, RowMeasures& out);
+}  // namespace detail
+
+}  // namespace pbrcheck::check

@@ -6,9 +6,11 @@
 // (check/reference_lanes_*.cpp).
 #pragma once
 
+#include <immintrin.h>
 #include <xsimd/xsimd.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cstdint>
 #include <type_traits>
 
@@ -65,37 +67,47 @@ struct MeasureLanes {
 
   // RowSummary in lanes: counts (exact in double) and maxima.
   struct Summary {
-    B gpu_nan = B(0.0), gpu_inf = B(0.0), ref_nan = B(0.0), ref_inf = B(0.0), unbounded = B(0.0),
-      failures = B(0.0), kept = B(0.0);
-    B max_ratio = B(0.0), max_relative = B(0.0), max_relative_non_finite = B(0.0),
-      max_absolute_finite = B(0.0);
-    static B count(M m) { return xsimd::select(m, B(1.0), B(0.0)); }
+    B count[RowSummary::kCounts], max[RowSummary::kMaxima];
+    Summary() {
+      for (B& c : count) c = B(0.0);
+      for (B& m : max) m = B(0.0);
+    }
+    void counted(RowSummary::Count c, M m) { count[c] += xsimd::select(m, B(1.0), B(0.0)); }
+    void larger(RowSummary::Maximum k, B x, M where) {
+      max[k] = xsimd::select(where, stdMax(max[k], x), max[k]);
+    }
     RowSummary reduced() const {
-      alignas(64) double lanes[11][kLanes];
-      const B* all[11] = {&gpu_nan,
-                          &gpu_inf,
-                          &ref_nan,
-                          &ref_inf,
-                          &unbounded,
-                          &failures,
-                          &kept,
-                          &max_ratio,
-                          &max_relative,
-                          &max_relative_non_finite,
-                          &max_absolute_finite};
-      for (int k = 0; k < 11; ++k) all[k]->store_aligned(lanes[k]);
       RowSummary r;
-      int64_t* counts[7] = {&r.gpu_nan,   &r.gpu_inf,  &r.ref_nan, &r.ref_inf,
-                            &r.unbounded, &r.failures, &r.kept};
-      double* maxima[4] = {&r.max_ratio, &r.max_relative, &r.max_relative_non_finite,
-                           &r.max_absolute_finite};
-      for (int j = 0; j < kLanes; ++j) {
-        for (int k = 0; k < 7; ++k) *counts[k] += static_cast<int64_t>(lanes[k][j]);
-        for (int k = 0; k < 4; ++k) *maxima[k] = std::max(*maxima[k], lanes[7 + k][j]);
+      alignas(64) double lanes[kLanes];
+      for (int c = 0; c < RowSummary::kCounts; ++c) {
+        count[c].store_aligned(lanes);
+        for (int j = 0; j < kLanes; ++j) r.count[c] += static_cast<int64_t>(lanes[j]);
+      }
+      for (int k = 0; k < RowSummary::kMaxima; ++k) {
+        max[k].store_aligned(lanes);
+        for (int j = 0; j < kLanes; ++j) r.max[k] = std::max(r.max[k], lanes[j]);
       }
       return r;
     }
   };
+
+  // ulpDistance(float(gpu), float(value)) as a double (exact: below 2^33).
+  static B ulpDistance(B gpu, B value) {
+    const auto ordered = [](B x) {  // the float's bits, negative ones mirrored below zero
+      if constexpr (std::is_same_v<Arch, xsimd::avx512f>) {
+        const __m256i i = _mm256_castps_si256(_mm512_cvtpd_ps(x));
+        const __m256i mirrored = _mm256_sub_epi32(_mm256_set1_epi32(INT32_MIN), i);
+        const __m256i negative = _mm256_cmpgt_epi32(_mm256_setzero_si256(), i);
+        return B(_mm512_cvtepi32_pd(_mm256_blendv_epi8(i, mirrored, negative)));
+      } else {
+        const __m128i i = _mm_castps_si128(_mm256_cvtpd_ps(x));
+        const __m128i mirrored = _mm_sub_epi32(_mm_set1_epi32(INT32_MIN), i);
+        const __m128i negative = _mm_cmpgt_epi32(_mm_setzero_si128(), i);
+        return B(_mm256_cvtepi32_pd(_mm_blendv_epi8(i, mirrored, negative)));
+      }
+    };
+    return xsimd::abs(ordered(gpu) - ordered(value));
+  }
 
   static void measure(const RowValues& in, int v, bool with_bias, RowMeasures& out, Summary& sum) {
     const auto u = static_cast<size_t>(v);
@@ -113,7 +125,8 @@ struct MeasureLanes {
     const B measured_ratio = xsimd::select(finite, ratio, non_finite);
     measured_ratio.store_aligned(out.ratio + u);
     relative.store_aligned(out.relative + u);
-    xsimd::select(finite, err, non_finite).store_aligned(out.absolute + u);
+    const B measured_absolute = xsimd::select(finite, err, non_finite);
+    measured_absolute.store_aligned(out.absolute + u);
 
     const B beta = stdMax(bias / abs_value, B(ref::kRoundingBias));
     const M kept = finite && (abs_value >= B(kRelativeErrorFloor)) &&
@@ -124,19 +137,23 @@ struct MeasureLanes {
     for (int t = 0; t < kBiasTerms; ++t)
       xsimd::select(kept, terms[t], B(-0.0)).store_aligned(out.bias_terms[t] + u);
 
-    sum.gpu_nan += Summary::count(isNan(gpu));
-    sum.gpu_inf += Summary::count(xsimd::abs(gpu) == B(INFINITY));
-    sum.ref_nan += Summary::count(isNan(value));
-    sum.ref_inf += Summary::count(abs_value == B(INFINITY));
-    sum.unbounded += Summary::count(!isFinite(bound));
-    sum.failures += Summary::count(measured_ratio > B(1.0));
-    sum.kept += Summary::count(kept);
-    sum.max_ratio = stdMax(sum.max_ratio, measured_ratio);
-    sum.max_relative = stdMax(sum.max_relative, relative);
-    sum.max_relative_non_finite = xsimd::select(finite, sum.max_relative_non_finite,
-                                                stdMax(sum.max_relative_non_finite, relative));
-    sum.max_absolute_finite =
-        xsimd::select(finite, stdMax(sum.max_absolute_finite, err), sum.max_absolute_finite);
+    using S = RowSummary;
+    const M all(true);
+    sum.counted(S::kGpuNan, isNan(gpu));
+    sum.counted(S::kGpuInf, xsimd::abs(gpu) == B(INFINITY));
+    sum.counted(S::kRefNan, isNan(value));
+    sum.counted(S::kRefInf, abs_value == B(INFINITY));
+    sum.counted(S::kUnbounded, !isFinite(bound));
+    sum.counted(S::kFailures, measured_ratio > B(1.0));
+    sum.counted(S::kKept, kept);
+    sum.larger(S::kRatio, measured_ratio, all);
+    sum.larger(S::kRelative, relative, all);
+    sum.larger(S::kAbsolute, measured_absolute, all);
+    sum.larger(S::kRelativeNonFinite, relative, !finite);
+    sum.larger(S::kAbsoluteFinite, err, finite);
+    const M in_range = finite && abs_value >= B(kRelativeErrorFloor) && abs_value < B(3.4e38);
+    // Out of range a lane's float conversion is not used (and may overflow: no trap).
+    sum.larger(S::kUlp, ulpDistance(gpu, xsimd::select(in_range, value, B(0.0))), in_range);
 
     M exact;
     alignas(64) double bins[kLanes];

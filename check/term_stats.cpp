@@ -92,9 +92,13 @@ void TermAccumulator::add(const RowValues& values) {
   addToCounts(values, measures);
   if (outcome_only_) return;
   for (int v = 0; v < values.n; ++v) ++histogram_[static_cast<size_t>(measures.bin[v])];
-  keepWorst(values, measures.ratio, &WorstValue::ratio, s_.worst, measures);
-  keepWorst(values, measures.relative, &WorstValue::relative, s_.worst_relative, measures);
-  keepWorst(values, measures.absolute, &WorstValue::absolute, s_.worst_absolute, measures);
+  using S = RowSummary;
+  const auto& largest = measures.summary.max;
+  keepWorst(values, measures.ratio, largest[S::kRatio], &WorstValue::ratio, s_.worst, measures);
+  keepWorst(values, measures.relative, largest[S::kRelative], &WorstValue::relative,
+            s_.worst_relative, measures);
+  keepWorst(values, measures.absolute, largest[S::kAbsolute], &WorstValue::absolute,
+            s_.worst_absolute, measures);
   addRowToProfile(s_.by_roughness, values.roughness_bin, values.n, measures);
   addRowToProfile(s_.by_NoV, values.NoV_bin, values.n, measures);
 }
@@ -106,44 +110,40 @@ void TermAccumulator::addToBias(int n, const RowMeasures& m) {
   for (int v = 0; v < n; ++v)
     for (size_t t = 0; t < kSums; ++t) sums[t] += m.bias_terms[t][v];
   added_ = sums;
-  bias_values_ += m.summary.kept;
+  bias_values_ += m.summary.count[RowSummary::kKept];
 }
 
 void TermAccumulator::addToCounts(const RowValues& in, const RowMeasures& m) {
-  int64_t samples = samples_, last = last_sample_, max_ulp = s_.max_ulp;
   for (int v = 0; v < in.n; ++v) {
-    samples += in.sample[v] != last ? 1 : 0;
-    last = in.sample[v];
-    const double r = std::abs(in.value[v]);
-    if (m.finite[v] && r >= kRelativeErrorFloor && r < 3.4e38)
-      max_ulp = std::max(
-          max_ulp, ulpDistance(static_cast<float>(in.gpu[v]), static_cast<float>(in.value[v])));
+    samples_ += in.sample[v] != last_sample_ ? 1 : 0;
+    last_sample_ = in.sample[v];
   }
-  samples_ = samples;
-  last_sample_ = last;
-  const RowSummary& sum = m.summary;
+  using S = RowSummary;
+  const S& sum = m.summary;
   s_.values += in.n;
-  s_.gpu_nan += sum.gpu_nan;
-  s_.gpu_inf += sum.gpu_inf;
-  s_.ref_nan += sum.ref_nan;
-  s_.ref_inf += sum.ref_inf;
-  s_.unbounded += sum.unbounded;
-  s_.failures += sum.failures;
-  s_.max_bound_ratio = std::max(s_.max_bound_ratio, sum.max_ratio);
+  s_.gpu_nan += sum.count[S::kGpuNan];
+  s_.gpu_inf += sum.count[S::kGpuInf];
+  s_.ref_nan += sum.count[S::kRefNan];
+  s_.ref_inf += sum.count[S::kRefInf];
+  s_.unbounded += sum.count[S::kUnbounded];
+  s_.failures += sum.count[S::kFailures];
+  s_.max_bound_ratio = std::max(s_.max_bound_ratio, sum.max[S::kRatio]);
   if (outcome_only_) {  // the relative error of a non-finite pair only (add())
-    s_.max_relative = std::max(s_.max_relative, sum.max_relative_non_finite);
+    s_.max_relative = std::max(s_.max_relative, sum.max[S::kRelativeNonFinite]);
     return;
   }
-  s_.max_ulp = max_ulp;
-  s_.max_relative = std::max(s_.max_relative, sum.max_relative);
-  s_.max_absolute = std::max(s_.max_absolute, sum.max_absolute_finite);
+  s_.max_relative = std::max(s_.max_relative, sum.max[S::kRelative]);
+  s_.max_absolute = std::max(s_.max_absolute, sum.max[S::kAbsoluteFinite]);
+  s_.max_ulp = std::max(s_.max_ulp, static_cast<int64_t>(sum.max[S::kUlp]));
 }
 
-// The first value whose `error` exceeds the worst's so far and every one's before it.
-void TermAccumulator::keepWorst(const RowValues& in, const double* error,
+// The first value whose `error` exceeds the worst's so far and every one's before it; none where
+// the largest of them does not.
+void TermAccumulator::keepWorst(const RowValues& in, const double* error, double largest_error,
                                 double WorstValue::*measure, WorstValue& worst,
                                 const RowMeasures& m) {
   bool any = worst.sample >= 0;
+  if (any && !(largest_error > worst.*measure)) return;
   double largest = any ? worst.*measure : 0.0;
   int at = -1;
   for (int v = 0; v < in.n; ++v) {

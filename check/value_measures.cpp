@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "check/reference_block.h"
+#include "check/term_stats.h"
 
 namespace pbrcheck::check {
 namespace {
@@ -52,19 +53,26 @@ ValueMeasure measureValue(float gpu_f, const ref::GlslFloat& ref_in, bool with_b
 }
 
 void RowSummary::add(double gpu, double value, double bound, const ValueMeasure& m) {
-  gpu_nan += std::isnan(gpu) ? 1 : 0;
-  gpu_inf += std::isinf(gpu) ? 1 : 0;
-  ref_nan += std::isnan(value) ? 1 : 0;
-  ref_inf += std::isinf(value) ? 1 : 0;
-  unbounded += std::isfinite(bound) ? 0 : 1;
-  failures += m.ratio > 1.0 ? 1 : 0;
-  kept += m.kept ? 1 : 0;
-  max_ratio = std::max(max_ratio, m.ratio);
-  max_relative = std::max(max_relative, m.relative);
-  if (m.finite)
-    max_absolute_finite = std::max(max_absolute_finite, m.absolute);
-  else
-    max_relative_non_finite = std::max(max_relative_non_finite, m.relative);
+  const auto counted = [this](Count c, bool x) { count[c] += x ? 1 : 0; };
+  const auto larger = [this](Maximum k, double x) { max[k] = std::max(max[k], x); };
+  counted(kGpuNan, std::isnan(gpu));
+  counted(kGpuInf, std::isinf(gpu));
+  counted(kRefNan, std::isnan(value));
+  counted(kRefInf, std::isinf(value));
+  counted(kUnbounded, !std::isfinite(bound));
+  counted(kFailures, m.ratio > 1.0);
+  counted(kKept, m.kept);
+  larger(kRatio, m.ratio);
+  larger(kRelative, m.relative);
+  larger(kAbsolute, m.absolute);
+  if (!m.finite) {
+    larger(kRelativeNonFinite, m.relative);
+    return;
+  }
+  larger(kAbsoluteFinite, m.absolute);
+  if (std::abs(value) >= kRelativeErrorFloor && std::abs(value) < 3.4e38)
+    larger(kUlp,
+           static_cast<double>(ulpDistance(static_cast<float>(gpu), static_cast<float>(value))));
 }
 
 void measureRow(const RowValues& in, bool with_bias, RowMeasures& out) {

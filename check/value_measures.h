@@ -77,10 +77,18 @@ struct RowValues {
 // What a row's values add to the accumulator's counts and maxima, which no order changes (every
 // measure is +0, positive or +inf, never NaN, so that their maxima are the same in any order).
 struct RowSummary {
-  int64_t gpu_nan = 0, gpu_inf = 0, ref_nan = 0, ref_inf = 0, unbounded = 0, failures = 0, kept = 0;
-  double max_ratio = 0.0;
-  double max_relative = 0.0, max_relative_non_finite = 0.0;  // of every value, of the non-finite
-  double max_absolute_finite = 0.0;
+  enum Count { kGpuNan, kGpuInf, kRefNan, kRefInf, kUnbounded, kFailures, kKept, kCounts };
+  enum Maximum {
+    kRatio,
+    kRelative,
+    kRelativeNonFinite,  // of the non-finite pairs only
+    kAbsolute,
+    kAbsoluteFinite,  // of the finite pairs only
+    kUlp,             // ulpDistance of the finite pairs with kRelativeErrorFloor <= |ref| < 3.4e38
+    kMaxima
+  };
+  std::array<int64_t, kCounts> count{};
+  std::array<double, kMaxima> max{};
   void add(double gpu, double value, double bound, const ValueMeasure& m);
 };
 

@@ -126,18 +126,10 @@ void expectSameMeasures(const RowMeasures& a, const RowMeasures& b, int n, std::
     for (int t = 0; t < kBiasTerms; ++t)
       EXPECT_EQ(bitsOf(x.bias_terms[t]), bitsOf(y.bias_terms[t]));
   }
-  const RowSummary &s = a.summary, &r = b.summary;
-  EXPECT_EQ(s.gpu_nan, r.gpu_nan);
-  EXPECT_EQ(s.gpu_inf, r.gpu_inf);
-  EXPECT_EQ(s.ref_nan, r.ref_nan);
-  EXPECT_EQ(s.ref_inf, r.ref_inf);
-  EXPECT_EQ(s.unbounded, r.unbounded);
-  EXPECT_EQ(s.failures, r.failures);
-  EXPECT_EQ(s.kept, r.kept);
-  EXPECT_EQ(bitsOf(s.max_ratio), bitsOf(r.max_ratio));
-  EXPECT_EQ(bitsOf(s.max_relative), bitsOf(r.max_relative));
-  EXPECT_EQ(bitsOf(s.max_relative_non_finite), bitsOf(r.max_relative_non_finite));
-  EXPECT_EQ(bitsOf(s.max_absolute_finite), bitsOf(r.max_absolute_finite));
+  for (int c = 0; c < RowSummary::kCounts; ++c)
+    EXPECT_EQ(a.summary.count[c], b.summary.count[c]) << isa << ", count " << c;
+  for (int k = 0; k < RowSummary::kMaxima; ++k)
+    EXPECT_EQ(bitsOf(a.summary.max[k]), bitsOf(b.summary.max[k])) << isa << ", maximum " << k;
 }
 
 TEST(MeasureRow, InEveryInstructionSetIsMeasureValueBitForBit) {

@@ -193,8 +193,9 @@ void compareExactBlock(int64_t first, const BrdfSample* s, const glm::vec4* reco
         cache.record_into->storeRow(i, t, compared, gpu, ref);
       }
       if (!compared) continue;
-      for (size_t k = 0; k < components; ++k)
-        row.push(i, static_cast<int>(k), slots[k / 4][k % 4], ref[k], roughness_bin[j], NoV_bin[j]);
+      row.push(
+          i, static_cast<int>(components), [slots](int k) { return slots[k / 4][k % 4]; }, ref,
+          roughness_bin[j], NoV_bin[j]);
     }
     acc[t].add(row);
   }

@@ -91,6 +91,14 @@ struct MeasureLanes {
     }
   };
 
+  // Whole numbers (bins) converted exactly.
+  static void storeBins(B bins, int32_t* to) {
+    if constexpr (std::is_same_v<Arch, xsimd::avx512f>)
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(to), _mm512_cvttpd_epi32(bins));
+    else
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(to), _mm256_cvttpd_epi32(bins));
+  }
+
   // ulpDistance(float(gpu), float(value)) as a double (exact: below 2^33).
   static B ulpDistance(B gpu, B value) {
     const auto ordered = [](B x) {  // the float's bits, negative ones mirrored below zero
@@ -156,11 +164,9 @@ struct MeasureLanes {
     sum.larger(S::kUlp, ulpDistance(gpu, xsimd::select(in_range, value, B(0.0))), in_range);
 
     M exact;
-    alignas(64) double bins[kLanes];
-    bin(relative, kRelativeErrorBins, exact).store_aligned(bins);
+    storeBins(bin(relative, kRelativeErrorBins, exact), out.bin + u);
     const uint64_t finite_lanes = bits(finite), kept_lanes = bits(kept);
     for (int j = 0; j < kLanes; ++j) {
-      out.bin[u + j] = static_cast<int32_t>(bins[j]);
       out.finite[u + j] = (finite_lanes >> j) & 1;
       out.kept[u + j] = (kept_lanes >> j) & 1;
     }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "check/error_bins.h"
@@ -61,16 +62,24 @@ struct RowValues {
   int32_t component[kMaxRowValues];
   int8_t roughness_bin[kMaxRowValues], NoV_bin[kMaxRowValues];  // the error profiles' (-1: none)
 
-  void push(int64_t i, int k, float g, const ref::GlslFloat& r, int8_t roughness, int8_t NoV) {
-    const auto v = static_cast<size_t>(n++);
-    gpu[v] = g;
-    value[v] = r.value;
-    bound[v] = std::isnan(r.bound) ? INFINITY : r.bound;
-    bias[v] = r.bias;
-    sample[v] = i;
-    component[v] = k;
-    roughness_bin[v] = roughness;
-    NoV_bin[v] = NoV;
+  // The components of configuration i: gpu[k] against ref[k], k < components.
+  template <class Gpu>
+  void push(int64_t i, int components, const Gpu& gpu_of, const ref::GlslFloat* ref,
+            int8_t roughness, int8_t NoV) {
+    const auto first = static_cast<size_t>(n);  // n once: component[] may alias it
+    for (int k = 0; k < components; ++k) {
+      const size_t v = first + static_cast<size_t>(k);
+      const ref::GlslFloat& r = ref[k];
+      gpu[v] = gpu_of(k);
+      value[v] = r.value;
+      bound[v] = std::isnan(r.bound) ? INFINITY : r.bound;
+      bias[v] = r.bias;
+      sample[v] = i;
+      component[v] = k;
+      roughness_bin[v] = roughness;
+      NoV_bin[v] = NoV;
+    }
+    n = static_cast<int>(first) + components;
   }
 };
 

@@ -104,8 +104,12 @@ RowValues rowOfEveryCase(int n, uint32_t seed) {
       default:
         break;
     }
-    row.push(v / 3, v % 3, g, refOf(value, bound, bias), static_cast<int8_t>(v % 7 - 1),
-             static_cast<int8_t>((v / 3) % 20));
+    const GlslFloat r = refOf(value, bound, bias);
+    const int n_before = row.n;
+    row.push(
+        v / 3, 1, [g](int) { return g; }, &r, static_cast<int8_t>(v % 7 - 1),
+        static_cast<int8_t>((v / 3) % 20));
+    row.component[n_before] = v % 3;
   }
   return row;
 }

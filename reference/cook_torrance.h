@@ -70,12 +70,9 @@ Vec3<T> computeDirect(const Vec3<T>& fd, const Vec3<T>& fs, const SceneVectors<T
                       const Vec3<T>& lightIn) {
   // Forms: (f_d + f_s) E NoL grouped either way, or the lobes lit separately and summed (as the
   // glTF Sample Viewer accumulates f_diffuse and f_specular).
-  return anyForm([&] { return (fd + fs) * lightIn * sv.NoL; },
-                 [&] { return (fd + fs) * (lightIn * sv.NoL); },
-                 [&] {
-                   const Vec3<T> E = lightIn * sv.NoL;
-                   return fd * E + fs * E;
-                 });
+  const Vec3<T> f = fd + fs, E = lightIn * sv.NoL;  // each once, for the forms that share it
+  return anyForm([&] { return f * lightIn * sv.NoL; }, [&] { return f * E; },
+                 [&] { return fd * E + fs * E; });
 }
 
 template <class T>

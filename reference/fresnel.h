@@ -23,10 +23,13 @@ T schlickWeight(T LoH, bool by_products) {
 template <class T>
 Vec3<T> F_Schlick(T LoH, const Vec3<T>& f0) {
   const T by_pow = schlickWeight(LoH, false);
+  // mix(f0, 1, p) written out (glsl_math.h) so that f0 (1 - p) is formed once for it and for the
+  // third form, and 1 - f0 once for both weights.
+  const Vec3<T> one_minus_f0 = splat(T(1.0)) - f0;
   const auto forms = [&](T p) {
-    return anyForm([&] { return f0 + (splat(T(1.0)) - f0) * p; },
-                   [&] { return mix(f0, splat(T(1.0)), p); },
-                   [&] { return splat(p) + f0 * (T(1.0) - p); });
+    const Vec3<T> f0_q = f0 * (T(1.0) - p);
+    return anyForm([&] { return f0 + one_minus_f0 * p; }, [&] { return f0_q + splat(T(1.0)) * p; },
+                   [&] { return splat(p) + f0_q; });
   };
   return anyForm([&] { return forms(by_pow); }, [&] { return forms(schlickWeight(LoH, true)); });
 }
@@ -37,9 +40,9 @@ Vec3<T> F_Schlick(T LoH, const Vec3<T>& f0) {
 template <class T>
 Vec3<T> F_Schlick(T LoH, const Vec3<T>& f0, T f90) {
   const T by_products = schlickWeight(LoH, true);
+  const Vec3<T> f90_minus_f0 = splat(f90) - f0;  // once for both weights
   const auto forms = [&](T p) {
-    return anyForm([&] { return f0 + (splat(f90) - f0) * p; },
-                   [&] { return mix(f0, splat(f90), p); });
+    return anyForm([&] { return f0 + f90_minus_f0 * p; }, [&] { return mix(f0, splat(f90), p); });
   };
   return anyForm([&] { return forms(by_products); },
                  [&] { return forms(schlickWeight(LoH, false)); });

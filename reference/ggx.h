@@ -24,24 +24,19 @@ T D_GGX(T NoH, T roughness, const BrdfModel& model) {
   const T r = max(roughness, T(model.min_roughness));
   const T alpha = r * r;
   const T a2 = alpha * alpha;
-  const T D = anyForm(
-      [&] {
-        const T d = NoH * NoH * (a2 - T(1.0)) + T(1.0);
-        return a2 / (T(kPi) * d * d);
-      },
-      [&] {
-        const T d = (NoH * a2 - NoH) * NoH + T(1.0);
-        return a2 / (T(kPi) * d * d);
-      },
-      [&] {
-        const T d = NoH * NoH * (a2 - T(1.0)) + T(1.0);
-        return T(kInvPi) * a2 / (d * d);
-      },
-      [&] {
-        const T a = NoH * alpha;
-        const T k = alpha / (T(1.0) - NoH * NoH + a * a);
-        return k * k * T(kInvPi);
-      });
+  // The denominator's first form, shared by the first and the third.
+  const T d1 = NoH * NoH * (a2 - T(1.0)) + T(1.0);
+  const T D = anyForm([&] { return a2 / (T(kPi) * d1 * d1); },
+                      [&] {
+                        const T d = (NoH * a2 - NoH) * NoH + T(1.0);
+                        return a2 / (T(kPi) * d * d);
+                      },
+                      [&] { return T(kInvPi) * a2 / (d1 * d1); },
+                      [&] {
+                        const T a = NoH * alpha;
+                        const T k = alpha / (T(1.0) - NoH * NoH + a * a);
+                        return k * k * T(kInvPi);
+                      });
   return deviated(D, model, &TermDeviations::D);
 }
 

@@ -33,19 +33,26 @@ template <class T>
 T pointLightAttenuation(T distance, T range, const BrdfModel& model) {
   if (model.falloff == LightFalloff::kDirectional)
     return deviated(T(1.0), model, &TermDeviations::attenuation);
-  const auto form = [&](bool pows, bool reciprocal) {
+  // d^2 and the falloff's numerator by products, and by pow() where every form is evaluated (a
+  // bound, reference/forms.h): each computed once, for the quotient form and the product form.
+  struct Parts {
+    T d2, numerator;
+  };
+  const auto parts = [&](bool pows) {
     const T d2 =
         max(pows ? pow(distance, T(2.0)) : distance * distance, T(model.light_distance_floor));
-    const auto over = [&](T w) { return reciprocal ? w * (T(1.0) / d2) : w / d2; };
-    if (model.falloff == LightFalloff::kInverseSquare) return over(T(1.0));
+    if (model.falloff == LightFalloff::kInverseSquare) return Parts{d2, T(1.0)};
     const T x = distance / range;
     const T x2 = x * x;
     const T window = clamp(T(1.0) - (pows ? pow(x, T(4.0)) : x2 * x2), T(0.0), T(1.0));
-    if (model.falloff == LightFalloff::kKhrRange) return over(window);
-    return over(window * window);
+    return Parts{d2, model.falloff == LightFalloff::kKhrRange ? window : window * window};
   };
-  const T A = anyForm([&] { return form(false, false); }, [&] { return form(true, false); },
-                      [&] { return form(false, true); }, [&] { return form(true, true); });
+  const Parts by_products = parts(false);
+  const Parts by_pows = kCarriesBound<T> ? parts(true) : by_products;
+  const auto quotient = [](const Parts& p) { return p.numerator / p.d2; };
+  const auto product = [](const Parts& p) { return p.numerator * (T(1.0) / p.d2); };
+  const T A = anyForm([&] { return quotient(by_products); }, [&] { return quotient(by_pows); },
+                      [&] { return product(by_products); }, [&] { return product(by_pows); });
   if (!model.light_cutoff) return deviated(A, model, &TermDeviations::attenuation);
   return select(distance >= range, deviated(T(0.0), model, &TermDeviations::attenuation),
                 deviated(A, model, &TermDeviations::attenuation));

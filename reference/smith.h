@@ -68,29 +68,25 @@ T V_SmithGgxCorrelated(T NoV, T NoL, T roughness, const BrdfModel& model) {
 }
 
 // Schlick-GGX: G = G1(NoV) G1(NoL); as one fraction; as 4 NoL NoV V.
+
 template <class T>
 T G_SmithSchlick(T NoV, T NoL, T k, const BrdfModel& model) {
-  const auto denom = [&](T x) { return x * (T(1.0) - k) + k; };
-  return anyForm([&] { return G_SchlickGGX(NoV, k, model) * G_SchlickGGX(NoL, k, model); },
-                 [&] { return NoV * NoL / max(denom(NoV) * denom(NoL), T(model.min_denominator)); },
-                 [&] {
-                   const T V = T(0.25) / max(denom(NoV) * denom(NoL), T(model.min_denominator));
-                   return T(4.0) * NoL * NoV * V;
-                 });
+  // The forms' parts once each: x (1 - k) + k of both angles, as G_SchlickGGX forms it.
+  const T eps(model.min_denominator), one_minus_k = T(1.0) - k;
+  const T dV = NoV * one_minus_k + k, dL = NoL * one_minus_k + k, dVL = max(dV * dL, eps);
+  return anyForm([&] { return NoV / max(dV, eps) * (NoL / max(dL, eps)); },
+                 [&] { return NoV * NoL / dVL; },
+                 [&] { return T(4.0) * NoL * NoV * (T(0.25) / dVL); });
 }
 
-// V = 1 / (4 (NoV (1 - k) + k) (NoL (1 - k) + k)): finite wherever k > 0. Forms: 0.25 / (..),
-// 1 / (4 ..), and G / max(4 NoL NoV, eps) where that agrees (NoV, NoL > 0).
 template <class T>
 T V_SmithSchlick(T NoV, T NoL, T k, const BrdfModel& model) {
-  const T eps(model.min_denominator);
-  const auto denom = [&](T x) { return x * (T(1.0) - k) + k; };
-  return anyForm([&] { return T(0.25) / max(denom(NoV) * denom(NoL), eps); },
-                 [&] { return T(1.0) / max(T(4.0) * denom(NoV) * denom(NoL), eps); },
-                 [&] {
-                   return G_SchlickGGX(NoV, k, model) * G_SchlickGGX(NoL, k, model) /
-                          max(T(4.0) * NoL * NoV, eps);
-                 });
+  const T eps(model.min_denominator), one_minus_k = T(1.0) - k;
+  const T dV = NoV * one_minus_k + k, dL = NoL * one_minus_k + k;
+  return anyForm(
+      [&] { return T(0.25) / max(dV * dL, eps); },
+      [&] { return T(1.0) / max(T(4.0) * dV * dL, eps); },
+      [&] { return NoV / max(dV, eps) * (NoL / max(dL, eps)) / max(T(4.0) * NoL * NoV, eps); });
 }
 
 // G(l, v) in [0, 1]: the fraction of microfacets both visible and lit. Roughness is clamped as

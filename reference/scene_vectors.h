@@ -26,7 +26,8 @@ SceneVectors<T> computeSceneVectors(const Vec3<T>& N, const Vec3<T>& V, const Ve
   sv.L = L;
   const Vec3<T> h = V + L;
   sv.H = select(dot(h, h) > T(1e-12), normalize(h), N);
-  sv.R = anyForm([&] { return reflect(-V, N); }, [&] { return normalize(reflect(-V, N)); });
+  const Vec3<T> r = reflect(-V, N);
+  sv.R = anyForm([&] { return r; }, [&] { return normalize(r); });
   sv.NoL = clamp(dot(N, L), T(0.0), T(1.0));
   sv.NoV = clamp(dot(N, V), T(model.min_NoV), T(1.0));
   sv.NoH = clamp(dot(N, sv.H), T(0.0), T(1.0));

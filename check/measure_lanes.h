@@ -65,24 +65,20 @@ struct MeasureLanes {
                          B(0.0));
   }
 
-  // RowSummary in lanes: counts (exact in double) and maxima.
+  // RowSummary in lanes: counts by the lanes' bits, maxima lane by lane.
   struct Summary {
-    B count[RowSummary::kCounts], max[RowSummary::kMaxima];
+    RowSummary counts;
+    B max[RowSummary::kMaxima];
     Summary() {
-      for (B& c : count) c = B(0.0);
       for (B& m : max) m = B(0.0);
     }
-    void counted(RowSummary::Count c, M m) { count[c] += xsimd::select(m, B(1.0), B(0.0)); }
+    void counted(RowSummary::Count c, M m) { counts.count[c] += __builtin_popcountll(bits(m)); }
     void larger(RowSummary::Maximum k, B x, M where) {
       max[k] = xsimd::select(where, stdMax(max[k], x), max[k]);
     }
     RowSummary reduced() const {
-      RowSummary r;
+      RowSummary r = counts;
       alignas(64) double lanes[kLanes];
-      for (int c = 0; c < RowSummary::kCounts; ++c) {
-        count[c].store_aligned(lanes);
-        for (int j = 0; j < kLanes; ++j) r.count[c] += static_cast<int64_t>(lanes[j]);
-      }
       for (int k = 0; k < RowSummary::kMaxima; ++k) {
         max[k].store_aligned(lanes);
         for (int j = 0; j < kLanes; ++j) r.max[k] = std::max(r.max[k], lanes[j]);

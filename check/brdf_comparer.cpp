@@ -131,72 +131,99 @@ void compareApproximated(int64_t i, const BrdfSample& s, const glm::vec4* record
   compareAround(i, termInputs(s, record, layout, model), record, layout, model, approximated, acc);
 }
 
-// The rows of configurations [first, first + n) (n <= kReferenceBlock, samples s and records at
-// `record` with `stride` vec4s each) without approximations. A row's values are the cache
-// `reuse`'s where its inputs are the recorded ones (check/brdf_reference_cache.h); the others are
-// evaluated for the whole block at once (check/reference_block.h) and kept in `record_into`. Each
-// accumulator takes its configurations in order, as one after another would give them.
+// A block of configurations [first, first + n), n <= kReferenceBlock, without approximations:
+// which are regular (check/robustness.h), which rows each reads from the cache `reuse` (where its
+// inputs are the recorded ones, check/brdf_reference_cache.h), and the reference values of the
+// others, evaluated for the whole block at once (check/reference_block.h).
+struct ExactBlock {
+  int64_t first = 0;
+  int n = 0;
+  const BrdfSample* samples[kReferenceBlock] = {};
+  const glm::vec4* records[kReferenceBlock] = {};
+  bool regular[kReferenceBlock] = {};
+  BlockNeeds reused{};
+  int8_t roughness_bin[kReferenceBlock] = {}, NoV_bin[kReferenceBlock] = {};
+  G values[kReferenceBlock * kMaxValues];
+};
+
+bool fromTheCache(const ReferenceReuse& cache, size_t t) {
+  return t < cache.unchanged.size() && cache.unchanged[t];  // a row the mutant left as it was
+}
+
+void evaluateBlock(ExactBlock& b, const BrdfTermLayout& layout, const BlockValueLayout& where,
+                   const ref::BrdfModel& model, const ReferenceReuse& cache) {
+  BlockNeeds needs{};
+  for (int j = 0; j < b.n; ++j) {
+    const int64_t i = b.first + j;
+    const auto lane = static_cast<size_t>(j);
+    b.regular[j] = singularityOf(*b.samples[j], model) == Singularity::kNone;
+    if (!b.regular[j]) continue;
+    for (size_t t = 0; t < layout.terms.size(); ++t) {
+      if (fromTheCache(cache, t)) continue;
+      const bool from_cache = cache.reuse && cache.reuse->sameInputs(i, t, b.records[j]);
+      b.reused[lane][t] = from_cache;
+      needs[lane][t] = !from_cache;
+    }
+  }
+  referenceBlock(b.samples, b.records, b.n, layout, model, needs, where, b.values);
+}
+
+// Row t's values of the block's regular configurations, in order, where the row is compared (a
+// BRDF lobe on its domain only, where the GPU's NoL > 0); each evaluated one kept in `record_into`.
+void rowOfBlock(const ExactBlock& b, size_t t, const BrdfTermLayout& layout,
+                const BlockValueLayout& where, const ReferenceReuse& cache, RowValues& row) {
+  const BrdfTerm& term = *layout.terms[t];
+  const size_t components = term.components.size();
+  row.n = 0;
+  for (int j = 0; j < b.n; ++j) {
+    if (!b.regular[j]) continue;
+    const int64_t i = b.first + j;
+    const glm::vec4* slots = b.records[j] + layout.first_slot[t];
+    const G* ref = b.values + static_cast<size_t>(j) * where.per_configuration + where.first[t];
+    bool compared = !term.brdf_domain || b.records[j][layout.vectors_slot][0] > 0.0f;
+    if (b.reused[static_cast<size_t>(j)][t]) {
+      compared = cache.reuse->compared(i, t);
+      ref = cache.reuse->values(i, t);
+    } else if (cache.record_into) {
+      float gpu[kMaxComponents];
+      for (size_t k = 0; k < components; ++k) gpu[k] = slots[k / 4][k % 4];
+      cache.record_into->storeRow(i, t, compared, gpu, ref);
+    }
+    if (!compared) continue;
+    row.push(
+        i, static_cast<int>(components), [slots](int k) { return slots[k / 4][k % 4]; }, ref,
+        b.roughness_bin[j], b.NoV_bin[j]);
+  }
+}
+
+// The rows of configurations [first, first + n) (samples s and records at `record` with `stride`
+// vec4s each) without approximations. Each accumulator takes its configurations in order, as one
+// after another would give them.
 void compareExactBlock(int64_t first, const BrdfSample* s, const glm::vec4* record, size_t stride,
                        int n, const BrdfTermLayout& layout, const BlockValueLayout& where,
                        const ref::BrdfModel& model, const ReferenceReuse& cache,
                        std::vector<TermAccumulator>& acc) {
-  const size_t rows = layout.terms.size();
-  const BrdfSample* samples[kReferenceBlock] = {};
-  const glm::vec4* records[kReferenceBlock] = {};
-  bool regular[kReferenceBlock] = {};
-  BlockNeeds needs{}, reused{};
+  ExactBlock b;
+  b.first = first;
+  b.n = n;
   for (int j = 0; j < n; ++j) {
-    const int64_t i = first + j;
-    const auto lane = static_cast<size_t>(j);
-    samples[j] = s + j;
-    records[j] = record + lane * stride;
-    regular[j] = singularityOf(*samples[j], model) == Singularity::kNone;
-    if (!regular[j]) continue;
-    for (size_t t = 0; t < rows; ++t) {
-      if (t < cache.unchanged.size() && cache.unchanged[t]) continue;  // the cache's row
-      const bool from_cache = cache.reuse && cache.reuse->sameInputs(i, t, records[j]);
-      reused[lane][t] = from_cache;
-      needs[lane][t] = !from_cache;
-    }
+    b.samples[j] = s + j;
+    b.records[j] = record + static_cast<size_t>(j) * stride;
   }
-  G values[kReferenceBlock * kMaxValues];
-  referenceBlock(samples, records, n, layout, model, needs, where, values);
-  int8_t roughness_bin[kReferenceBlock], NoV_bin[kReferenceBlock];
+  evaluateBlock(b, layout, where, model, cache);
   for (int j = 0; j < n; ++j) {
     const int64_t i = first + j;
-    if (!regular[j]) {
-      checkRobustness(i, records[j], layout, acc.back());
+    if (!b.regular[j]) {
+      checkRobustness(i, b.records[j], layout, acc.back());
       continue;
     }
-    setProfileContext(*samples[j], acc.back(), roughness_bin[j], NoV_bin[j]);
-    if (cache.record_into) cache.record_into->storeRecord(i, records[j]);
+    setProfileContext(*b.samples[j], acc.back(), b.roughness_bin[j], b.NoV_bin[j]);
+    if (cache.record_into) cache.record_into->storeRecord(i, b.records[j]);
   }
   RowValues row;
-  for (size_t t = 0; t < rows; ++t) {
-    if (t < cache.unchanged.size() && cache.unchanged[t]) continue;
-    const BrdfTerm& term = *layout.terms[t];
-    const size_t components = term.components.size();
-    row.n = 0;
-    for (int j = 0; j < n; ++j) {
-      if (!regular[j]) continue;
-      const int64_t i = first + j;
-      const glm::vec4* slots = records[j] + layout.first_slot[t];
-      const G* ref = values + static_cast<size_t>(j) * where.per_configuration + where.first[t];
-      // A BRDF lobe is compared on its domain only, where the GPU's NoL > 0.
-      bool compared = !term.brdf_domain || records[j][layout.vectors_slot][0] > 0.0f;
-      if (reused[static_cast<size_t>(j)][t]) {
-        compared = cache.reuse->compared(i, t);
-        ref = cache.reuse->values(i, t);
-      } else if (cache.record_into) {
-        float gpu[kMaxComponents];
-        for (size_t k = 0; k < components; ++k) gpu[k] = slots[k / 4][k % 4];
-        cache.record_into->storeRow(i, t, compared, gpu, ref);
-      }
-      if (!compared) continue;
-      row.push(
-          i, static_cast<int>(components), [slots](int k) { return slots[k / 4][k % 4]; }, ref,
-          roughness_bin[j], NoV_bin[j]);
-    }
+  for (size_t t = 0; t < layout.terms.size(); ++t) {
+    if (fromTheCache(cache, t)) continue;
+    rowOfBlock(b, t, layout, where, cache, row);
     acc[t].add(row);
   }
 }

@@ -16,7 +16,8 @@
 namespace pbrcheck {
 namespace {
 
-constexpr int kSlots = 16;
+constexpr int kSlots = 64;       // paths
+constexpr int kChildSlots = 16;  // child processes
 constexpr size_t kPathMax = 4096;
 
 // A slot is written while `used` is false and published by setting it; the handler reads only
@@ -29,8 +30,8 @@ Slot g_slots[kSlots];
 std::mutex g_claim;  // between registering threads; the handler takes no lock
 
 // Child pids: -1 a free slot, 0 claimed with nothing to kill.
-std::atomic<int> g_children[kSlots] = {-1, -1, -1, -1, -1, -1, -1, -1,
-                                       -1, -1, -1, -1, -1, -1, -1, -1};
+std::atomic<int> g_children[kChildSlots] = {-1, -1, -1, -1, -1, -1, -1, -1,
+                                            -1, -1, -1, -1, -1, -1, -1, -1};
 
 void killRegisteredChildren() noexcept {
   for (std::atomic<int>& c : g_children) {
@@ -130,7 +131,7 @@ RemovedOnExit::RemovedOnExit(const std::filesystem::path& path) : path_(path) {
       slot_ = i;
       return;
     }
-  throw std::length_error("RemovedOnExit: more than 16 paths at once");
+  throw std::length_error("RemovedOnExit: more than 64 paths at once");
 }
 
 void RemovedOnExit::release() {
@@ -139,16 +140,18 @@ void RemovedOnExit::release() {
   slot_ = -1;
 }
 
+// Removed while still registered: a signal that comes during the removal finishes it (released
+// first, a SIGTERM in remove_all would leave the rest of the folder behind).
 RemovedOnExit::~RemovedOnExit() {
   if (slot_ < 0) return;
-  release();
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
+  release();
 }
 
 ChildProcessGuard::ChildProcessGuard() {
   installHandlers();
-  for (int i = 0; i < kSlots; ++i) {
+  for (int i = 0; i < kChildSlots; ++i) {
     int expected = -1;
     if (g_children[i].compare_exchange_strong(expected, 0)) {
       slot_ = i;

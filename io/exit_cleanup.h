@@ -13,9 +13,9 @@ namespace pbrcheck {
 
 class RemovedOnExit {
  public:
-  // Registers `path` (a file or a folder; it need not exist yet). At most 16 at once.
+  // Registers `path` (a file or a folder; it need not exist yet). At most 64 at once.
   explicit RemovedOnExit(const std::filesystem::path& path);
-  ~RemovedOnExit();  // removes the path (recursively) and unregisters it
+  ~RemovedOnExit();  // removes the path (recursively), then unregisters it
   RemovedOnExit(const RemovedOnExit&) = delete;
   RemovedOnExit& operator=(const RemovedOnExit&) = delete;
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "io/error.h"
+#include "io/exit_cleanup.h"
 
 namespace pbrcheck {
 
@@ -83,11 +84,13 @@ bool writeAll(int fd, std::string_view content) {
 // The content goes to a file with no name (O_TMPFILE) in the destination's folder, is synced,
 // then linked under a temporary name and renamed over the destination: a process killed while
 // writing leaves nothing behind, one killed after leaves the complete file. Where the file system
-// has no O_TMPFILE, a named temporary file beside the destination stands in.
+// has no O_TMPFILE, a named temporary file beside the destination stands in. The temporary name
+// is registered for removal (io/exit_cleanup.h): a SIGTERM between link and rename leaves nothing.
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path tmp =
       path.string() + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+  RemovedOnExit named(tmp);
   auto fail = [&](const char* what) {
     const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());
@@ -115,6 +118,7 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
   }
   if (::close(fd) != 0) fail("close");
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");
+  named.release();  // the name is the destination's now
 }
 
 }  // namespace pbrcheck

@@ -42,25 +42,32 @@ void removeStaleStaging(const fs::path& dest) {
   }
 }
 
-// The set into place: swapped with the previous set in one step, or renamed where there is none.
-// Returns the path that holds what the destination held before (to remove), or empty.
-fs::path swapIntoPlace(const fs::path& staging, const fs::path& dest) {
-  if (::rename(staging.c_str(), dest.c_str()) == 0) return {};  // none, or an empty folder
+// Where the previous set is put aside on a file system without RENAME_EXCHANGE.
+fs::path setAsidePath(const fs::path& staging) { return staging.string() + ".old"; }
+
+// The set into place: swapped with the previous set in one step (the previous set is then at
+// `staging`), renamed where there is none, or on a file system without RENAME_EXCHANGE, the old set
+// put aside at setAsidePath(staging) first.
+void swapIntoPlace(const fs::path& staging, const fs::path& dest) {
+  if (::rename(staging.c_str(), dest.c_str()) == 0) return;  // none, or an empty folder
   if (errno != EEXIST && errno != ENOTEMPTY)
     throw InputError(dest.string() +
                      ": cannot put the output set in place: " + std::strerror(errno));
-  if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, dest.c_str(), RENAME_EXCHANGE) == 0)
-    return staging;
+  if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, dest.c_str(), RENAME_EXCHANGE) == 0) return;
   if (errno != EINVAL && errno != ENOSYS)
     throw InputError(dest.string() +
                      ": cannot put the output set in place: " + std::strerror(errno));
-  // A file system without RENAME_EXCHANGE: the old set aside, then the new one in; a reader may
-  // find the folder missing for a moment, never mixed.
-  const fs::path old = staging.string() + ".old";
-  if (::rename(dest.c_str(), old.c_str()) != 0 || ::rename(staging.c_str(), dest.c_str()) != 0)
+  // A reader may find the folder missing for a moment, never mixed.
+  const fs::path old = setAsidePath(staging);
+  if (::rename(dest.c_str(), old.c_str()) != 0)
     throw InputError(dest.string() +
                      ": cannot put the output set in place: " + std::strerror(errno));
-  return old;
+  if (::rename(staging.c_str(), dest.c_str()) != 0) {
+    const int error = errno;
+    ::rename(old.c_str(), dest.c_str());  // the previous set back in place
+    throw InputError(dest.string() +
+                     ": cannot put the output set in place: " + std::strerror(error));
+  }
 }
 
 }  // namespace
@@ -124,13 +131,10 @@ void OutputSet::commit() {
   if (committed_) return;
   // The writer only, no pid or time: two runs of the same inputs stay byte-identical.
   writeFileAtomic(staging_ / kMarkerFile, "{\"writer\": \"" + writer_ + "\"}\n");
-  const fs::path previous = swapIntoPlace(staging_, destination_);
+  const RemovedOnExit set_aside(setAsidePath(staging_));  // registered before it can exist
+  swapIntoPlace(staging_, destination_);
   committed_ = true;
   cleanup_.reset();  // removes the staging path: the previous set now, or nothing
-  if (!previous.empty() && previous != staging_) {
-    std::error_code ec;
-    fs::remove_all(previous, ec);
-  }
-}
+}  // set_aside's removal: the previous set where it was put aside, or nothing
 
 }  // namespace pbrcheck

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <fstream>
 #include <set>
 #include <thread>
@@ -184,6 +185,28 @@ TEST_F(OutputSetTest, ASignalRemovesTheRegisteredPathsAndEndsTheProcess) {
     ::waitpid(child, &status, 0);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "signal " << sig;
     EXPECT_FALSE(fs::exists(staged)) << "signal " << sig;
+  }
+}
+
+// A registered folder is removed whatever moment the signal comes, during its owner's own removal
+// of it included: a writer that makes and removes a folder over and over, killed at 24 moments.
+TEST_F(OutputSetTest, ASignalDuringTheOwnersRemovalStillRemovesTheFolder) {
+  for (int k = 0; k < 24; ++k) {
+    const fs::path staged = dir_ / ("cycled" + std::to_string(k));
+    const pid_t child = ::fork();
+    if (child == 0) {
+      for (;;) {
+        RemovedOnExit removed(staged);
+        fs::create_directories(staged / "images");
+        for (int i = 0; i < 64; ++i) std::ofstream(staged / "images" / std::to_string(i)) << i;
+      }  // ~RemovedOnExit: the removal, a good part of each cycle
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 + 3 * k));
+    ::kill(child, SIGTERM);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "kill " << k;
+    EXPECT_FALSE(fs::exists(staged)) << "kill " << k << " left " << staged.filename();
   }
 }
 

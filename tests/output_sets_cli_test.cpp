@@ -118,11 +118,21 @@ class OutputSetsCli : public test::TempDirTest {
       }
     }
   }
-  // Beside the destination: no staging folder or temporary file (.NAME.tmp-PID-N, NAME.tmp-...);
-  // the other commands' destinations and the test's own folders are there too.
-  void expectNothingBeside(const fs::path& dest, const std::string& when) const {
+  // The writer's pid in a staging folder's or temporary file's name (.NAME.tmp-PID-N,
+  // NAME.tmp-PID-N), or 0.
+  static pid_t writerOf(const std::string& name) {
+    const size_t at = name.find(".tmp-");
+    return at == std::string::npos ? 0 : std::atoi(name.c_str() + at + 5);
+  }
+  // Beside the destination: no staging folder or temporary file but those of the writers in
+  // `killed` (by SIGKILL: theirs are removed by the next writer that gets as far as its output,
+  // which a run stopped early does not); the other commands' destinations and the test's own
+  // folders are there too.
+  void expectNothingBeside(const fs::path& dest, const std::string& when,
+                           const std::set<pid_t>& killed = {}) const {
     for (const auto& e : fs::directory_iterator(dest.parent_path())) {
       const std::string n = e.path().filename().string();
+      if (killed.count(writerOf(n))) continue;
       EXPECT_TRUE(n[0] != '.' && n.find(".tmp") == std::string::npos) << when << ": left " << n;
     }
     EXPECT_TRUE(fs::is_empty(dir_ / "tmp")) << when << ": $TMPDIR not empty";
@@ -138,6 +148,7 @@ TEST_F(OutputSetsCli, ARunKilledAtAnyMomentLeavesOneCompleteSet) {
     ASSERT_EQ(wait(start(argsOf(c, dest))), 0) << c.name;
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     const std::set<std::string> expected = names(contents(dest));
+    std::set<pid_t> killed;  // the writers killed by SIGKILL so far
     for (int k = 0; k < 6; ++k) {
       const int sig = k % 2 ? SIGKILL : SIGTERM;
       const double at = seconds * (0.15 + 0.2 * k);
@@ -150,8 +161,10 @@ TEST_F(OutputSetsCli, ARunKilledAtAnyMomentLeavesOneCompleteSet) {
       std::this_thread::sleep_for(std::chrono::duration<double>(at));
       ::kill(pid, sig);
       wait(pid);
-      expectOneCompleteSet(dest, expected, when);
-      if (sig == SIGTERM) expectNothingBeside(dest, when);
+      expectOneCompleteSet(dest, expected, when + " (pid " + std::to_string(pid) + ")");
+      if (sig == SIGKILL) killed.insert(pid);
+      if (sig == SIGTERM)
+        expectNothingBeside(dest, when + " (pid " + std::to_string(pid) + ")", killed);
     }
     clearTmp();
     ASSERT_EQ(wait(start(argsOf(c, dest))), 0) << c.name;

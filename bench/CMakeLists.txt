@@ -18,7 +18,7 @@ target_compile_options(bench_frame PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(bench_frame PRIVATE pbrcheck_framebench)
 
 # `pbrcheck bench --ab`: two shaders timed in one process, paired (bench/ab_compare.h).
-add_library(pbrcheck_ab STATIC frame_clock.cpp ab_side.cpp ab_compare.cpp ab_report.cpp)
+add_library(pbrcheck_ab STATIC frame_clock.cpp ab_side.cpp stray_renderers.cpp ab_compare.cpp ab_report.cpp)
 target_compile_options(pbrcheck_ab PRIVATE ${PBRCHECK_WARNINGS})
 target_link_libraries(pbrcheck_ab PUBLIC pbrcheck_framebench pbrcheck_check)
 

@@ -70,12 +70,6 @@ void instancesOf(const FrameCase& c, SideRenderers& ra, SideRenderers& rb, int n
   }
 }
 
-// One pair: the renderers it drew and both sides' per-frame times by every clock.
-struct Pair {
-  size_t ia, ib;
-  FrameTimes a, b;
-};
-
 std::vector<double> timesOf(const std::vector<Pair>& pairs, Clock c, bool b_side) {
   std::vector<double> x;
   for (const Pair& p : pairs) x.push_back(b_side ? p.b[c] : p.a[c]);
@@ -114,34 +108,6 @@ RatioInterval ratioOf(const std::vector<Pair>& pairs, Clock clock, double confid
   return pairedRatio(timesOf(pairs, clock, false), timesOf(pairs, clock, true), confidence);
 }
 
-// A renderer that drew a bad place in memory runs slower than its twins for its whole life
-// (docs/BENCHMARKS.md, "Renderers"); a bad place only adds time, so the fastest twin is the
-// truest. The slowest renderer of a side (by the median log ratio of its pairs: the lowest for A,
-// the highest for B) is a stray when it is more than kApart from the fastest, each over at least 5
-// pairs: its index, or -1. Slow twins in the majority are found one by one.
-constexpr double kApart = 0.04;
-int strayInstance(const std::vector<Pair>& pairs, size_t instances, Clock clock, bool b_side) {
-  std::vector<double> m(instances, NAN);
-  for (size_t i = 0; i < instances; ++i) {
-    std::vector<double> own;
-    for (const Pair& p : pairs)
-      if ((b_side ? p.ib : p.ia) == i) own.push_back(std::log(p.b[clock] / p.a[clock]));
-    if (own.size() >= 5) m[i] = median(own);
-  }
-  int slowest = -1, fastest = -1;
-  for (size_t i = 0; i < instances; ++i) {
-    if (!std::isfinite(m[i])) continue;
-    // A slower A lowers b / a; a slower B raises it.
-    const double slowness = b_side ? m[i] : -m[i];
-    if (slowest < 0 || slowness > (b_side ? m[size_t(slowest)] : -m[size_t(slowest)]))
-      slowest = static_cast<int>(i);
-    if (fastest < 0 || slowness < (b_side ? m[size_t(fastest)] : -m[size_t(fastest)]))
-      fastest = static_cast<int>(i);
-  }
-  if (slowest < 0 || slowest == fastest) return -1;
-  return std::abs(m[size_t(slowest)] - m[size_t(fastest)]) > kApart ? slowest : -1;
-}
-
 // Whether more pairs could change the verdict: the interval lies wholly above 1 + m, wholly
 // below 1 - m, or wholly within [1 - m, 1 + m] (no change of m or more, shown).
 bool decided(const RatioInterval& r, double m) {
@@ -178,17 +144,34 @@ double instanceSpread(const std::vector<Pair>& pairs, size_t instances, Clock cl
   return hi > 0.0 && std::isfinite(lo) ? hi / lo - 1.0 : NAN;
 }
 
-// Replaces a stray renderer of either side (at most 2 per instance over the case), dropping its
-// pairs; true when one was replaced.
-bool replaceStray(const FrameCase& c, std::vector<Pair>& pairs, SideRenderers& r,
-                  std::vector<render::Renderer*>& side, bool b_side, Clock clock, FrameTimer& timer,
-                  int& replacements) {
-  const int i = strayInstance(pairs, side.size(), clock, b_side);
-  if (i < 0 || replacements >= 2 * static_cast<int>(side.size())) return false;
-  ++replacements;
-  std::erase_if(pairs, [&](const Pair& p) { return (b_side ? p.ib : p.ia) == size_t(i); });
-  side[static_cast<size_t>(i)] = &r.replace(c, i);
-  for (int k = 0; k < 5; ++k) timer.time(*side[static_cast<size_t>(i)], 1);  // its warm-up
+// A side's renderers: each made (`side`, indexed as the pairs' ia or ib), and those a pair may
+// draw (`live`: all of them until a stray is retired).
+struct SideInstances {
+  SideRenderers& renderers;
+  std::vector<render::Renderer*> side;
+  std::vector<size_t> live;
+  bool b_side;
+};
+
+// A side's stray renderer (bench/stray_renderers.h) made again or retired, its pairs dropped; true
+// when one was. Retiring matters where a place stays bad for every renderer made again: once, one
+// of B's three ran 50% behind its twins to the end of an A/A run, and the Hodges-Lehmann estimate
+// of that mixture of ratios, 1.20, called it REGRESSION.
+bool handleStray(const FrameCase& c, std::vector<Pair>& pairs, SideInstances& s, Clock clock,
+                 FrameTimer& timer, AbCaseResult& result) {
+  const StrayDecision d =
+      strayDecision(pairs, s.side.size(), s.live.size(), result.replaced, clock, s.b_side);
+  if (d.action == StrayAction::kNone) return false;
+  const auto i = static_cast<size_t>(d.instance);
+  dropPairsOf(pairs, i, s.b_side);
+  if (d.action == StrayAction::kRetire) {
+    std::erase(s.live, i);
+    ++result.retired;
+    return true;
+  }
+  ++result.replaced;
+  s.side[i] = &s.renderers.replace(c, d.instance);
+  for (int k = 0; k < 5; ++k) timer.time(*s.side[i], 1);  // its warm-up
   return true;
 }
 
@@ -218,10 +201,11 @@ AbCaseResult runCase(const FrameCase& c, SideRenderers& ra, SideRenderers& rb, C
   result.name = c.name;
   const auto t0 = SteadyClock::now();
   FrameTimer timer;
-  std::vector<render::Renderer*> as, bs;
-  instancesOf(c, ra, rb, o.instances, as, bs);
-  std::vector<render::Renderer*> all = as;
-  all.insert(all.end(), bs.begin(), bs.end());
+  SideInstances a{ra, {}, {}, false}, b{rb, {}, {}, true};
+  instancesOf(c, ra, rb, o.instances, a.side, b.side);
+  for (size_t i = 0; i < a.side.size(); ++i) a.live.push_back(i), b.live.push_back(i);
+  std::vector<render::Renderer*> all = a.side;
+  all.insert(all.end(), b.side.begin(), b.side.end());
   result.frames_per_sample = warmUp(all, timer, o.sample_ms);
   const int k = result.frames_per_sample;
   std::mt19937_64 rng(o.seed ^ std::hash<std::string>{}(c.name));
@@ -232,10 +216,12 @@ AbCaseResult runCase(const FrameCase& c, SideRenderers& ra, SideRenderers& rb, C
                          : nullptr;
   double last_elapsed = 0.0;
   for (int timed = 1;; ++timed) {
-    Pair p{rng() % as.size(), rng() % bs.size(), {}, {}};
+    Pair p{a.live[rng() % a.live.size()], b.live[rng() % b.live.size()], {}, {}};
     const bool a_first = (rng() & 1u) != 0;
-    const FrameTimes first = timer.time(a_first ? *as[p.ia] : *bs[p.ib], k);
-    const FrameTimes second = timer.time(a_first ? *bs[p.ib] : *as[p.ia], k);
+    render::Renderer& ra_p = *a.side[p.ia];
+    render::Renderer& rb_p = *b.side[p.ib];
+    const FrameTimes first = timer.time(a_first ? ra_p : rb_p, k);
+    const FrameTimes second = timer.time(a_first ? rb_p : ra_p, k);
     for (int i = 0; i < 3; ++i) {
       p.a.ms[i] = (a_first ? first : second).ms[i] / k;
       p.b.ms[i] = (a_first ? second : first).ms[i] / k;
@@ -248,8 +234,8 @@ AbCaseResult runCase(const FrameCase& c, SideRenderers& ra, SideRenderers& rb, C
     const int n = static_cast<int>(pairs.size());
     const double elapsed = Seconds(SteadyClock::now() - t0).count();
     if (n >= o.min_pairs && timed % o.check_every == 0) {
-      if (replaceStray(c, pairs, ra, as, false, clock, timer, result.replaced) ||
-          replaceStray(c, pairs, rb, bs, true, clock, timer, result.replaced))
+      if (handleStray(c, pairs, a, clock, timer, result) ||
+          handleStray(c, pairs, b, clock, timer, result))
         continue;
       if (decided(ratioOf(pairs, clock, o.confidence), o.min_change)) {
         result.stop = AbStop::kDecided;
@@ -271,7 +257,7 @@ AbCaseResult runCase(const FrameCase& c, SideRenderers& ra, SideRenderers& rb, C
   progress.finish();
   if (trace) std::fclose(trace);
   result.seconds = Seconds(SteadyClock::now() - t0).count();
-  summarise(result, pairs, as.size(), clock, o);
+  summarise(result, pairs, a.side.size(), clock, o);
   return result;
 }
 

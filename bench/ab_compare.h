@@ -24,6 +24,7 @@
 #include "bench/frame_clock.h"
 #include "bench/median_interval.h"
 #include "bench/paired_ratio.h"
+#include "bench/stray_renderers.h"
 #include "util/progress.h"
 
 namespace pbrcheck::bench {
@@ -62,6 +63,7 @@ struct AbCaseResult {
   int instances = 1;
   double instance_spread_a = NAN, instance_spread_b = NAN;
   int replaced = 0;  // renderers made again for running apart from their twins
+  int retired = 0;   // strays no longer drawn once the case's replacements were spent
   // The smallest change this case could have flagged: min_change plus the interval's larger
   // relative half-width (infinite while unbounded).
   double detectable_change = INFINITY;

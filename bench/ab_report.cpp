@@ -76,6 +76,8 @@ void printAb(std::ostream& out, const AbSide& a, const AbSide& b, const AbResult
         << describe(c.stop) << "); minimum detectable change " << percent(c.detectable_change)
         << "\n  " << c.instances << " renderers a side, their medians apart by "
         << percent(c.instance_spread_a) << " (A) and " << percent(c.instance_spread_b) << " (B)"
+        << (c.replaced ? "; " + std::to_string(c.replaced) + " made again" : std::string())
+        << (c.retired ? "; " + std::to_string(c.retired) + " retired" : std::string())
         << "\n  spread by clock (CV of A, CV of B, sd of log B/A):";
     for (Clock ck : kClocks) {
       const ClockSpread& s = c.spread[static_cast<int>(ck)];
@@ -120,6 +122,7 @@ nlohmann::json toJson(const AbSide& a, const AbSide& b, const AbResult& r) {
                      {"spread", spread},
                      {"instances", c.instances},
                      {"replaced", c.replaced},
+                     {"retired", c.retired},
                      {"instance_spread_a", finiteOrNull(c.instance_spread_a)},
                      {"instance_spread_b", finiteOrNull(c.instance_spread_b)}});
   }

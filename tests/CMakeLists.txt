@@ -77,6 +77,8 @@ target_compile_definitions(bench_compare_test PRIVATE
 add_dependencies(bench_compare_test tiny_benchmark)
 pbrcheck_test(paired_ratio_test paired_ratio_test.cpp)
 target_link_libraries(paired_ratio_test PRIVATE pbrcheck_benchcompare)
+pbrcheck_test(stray_renderers_test stray_renderers_test.cpp)
+target_link_libraries(stray_renderers_test PRIVATE pbrcheck_ab)
 pbrcheck_test(median_interval_test median_interval_test.cpp)
 target_link_libraries(median_interval_test PRIVATE pbrcheck_benchcompare)
 pbrcheck_test(change_points_test change_points_test.cpp)
@@ -164,7 +166,7 @@ add_dependencies(driver_cli_test pbrcheck)
 set(PBRCHECK_UNIT_TESTS ggx_test smith_test fresnel_test diffuse_test deviations_test reciprocity_test
     white_furnace_test glsl_float_test shader_source_test sweep_test term_stats_test exact_sum_test
     shard_test chi2_test value_measures_test
-    scene_test mesh_test textures_test bench_compare_test paired_ratio_test median_interval_test change_points_test
+    scene_test mesh_test textures_test bench_compare_test paired_ratio_test stray_renderers_test median_interval_test change_points_test
     results_store_test run_select_test history_command_test dfg_test cubemap_test irradiance_test
     environment_test image_io_test image_channels_test progress_test stage_test result_json_test brdf_terms_test
     brdf_mapping_test output_set_test child_process_test macro_expansion_test option_parsing_test)

@@ -155,9 +155,20 @@ PBRCHECK_HOT Lanes<A> operator*(const Lanes<A>& a, const Lanes<A>& b) {
   using lanes::scaleBound;
   const B v = a.value * b.value;
   const B abs_a = xsimd::abs(a.value), abs_b = xsimd::abs(b.value);
-  const B both = scaleBound(a.bound, b.bound);
-  const B prop = scaleBound(abs_a, b.bound) + scaleBound(abs_b, a.bound) + both;
-  const B bias = scaleBound(abs_a, b.bias) + scaleBound(abs_b, a.bias) + both;
+  B prop, bias;
+  // Where every operand is finite in every lane, scaleBound(x, e) is x e but for the sign of a zero
+  // product, which the sums below (each ending in + kFltMin) do not keep: the same bits. A sum that
+  // is finite has finite terms (an infinite or NaN term makes it inf or NaN).
+  const B operands = (abs_a + abs_b) + (a.bound + b.bound) + (a.bias + b.bias);
+  if (xsimd::all(xsimd::abs(operands) < B(INFINITY))) {
+    const B both = a.bound * b.bound;
+    prop = abs_a * b.bound + abs_b * a.bound + both;
+    bias = abs_a * b.bias + abs_b * a.bias + both;
+  } else {
+    const B both = scaleBound(a.bound, b.bound);
+    prop = scaleBound(abs_a, b.bound) + scaleBound(abs_b, a.bound) + both;
+    bias = scaleBound(abs_a, b.bias) + scaleBound(abs_b, a.bias) + both;
+  }
   const B abs_v = xsimd::abs(v);
   return Lanes<A>::withBound(v, prop + B(kUnitRoundoff) * (abs_v + prop) + B(kFltMin),
                              bias + B(kRoundingBias) * abs_v + B(kFltMin));

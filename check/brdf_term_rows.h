@@ -67,59 +67,47 @@ struct IntermediateSlots {
 
 namespace lanes_of {
 
-template <class T>
-using GlslFloatArray = std::array<ref::GlslFloat, T::kLanes>;
-
-// Lane j of T from the configuration's GlslFloat `g(j)`.
+// Lane j of T from the float at `at(j)`, an input: T(double(float)) of each configuration.
 template <class T, class F>
-T gather(F g) {
-  GlslFloatArray<T> a;
-  for (size_t j = 0; j < T::kLanes; ++j) a[j] = g(j);
-  return T::fromLanes(a.data());
+T fromFloat(F at) {
+  if constexpr (T::kLanes == 1) {
+    return T(static_cast<double>(*at(0)));
+  } else {
+    const float* p[T::kLanes];
+    for (size_t j = 0; j < T::kLanes; ++j) p[j] = at(j);
+    return T::fromFloats(p);
+  }
 }
 
 }  // namespace lanes_of
 
-template <class T>
-ref::Vec3<T> gatherVec3(const ref::Vec3<ref::GlslFloat>* v) {
-  return {lanes_of::gather<T>([&](size_t j) { return v[j].x; }),
-          lanes_of::gather<T>([&](size_t j) { return v[j].y; }),
-          lanes_of::gather<T>([&](size_t j) { return v[j].z; })};
-}
-
 // The sample's floats of configurations s[j], j < T::kLanes, exact: N, V, L, P, the material and
-// the light (the rest of TermInputsOf left as it is).
+// the light (the rest of TermInputsOf left as it is), as vec3Of, materialOf and lightOf
+// (check/brdf_sample.h) form them, each float read into its lane directly.
 template <class T>
 void sampleInputsOf(const BrdfSample* const* s, TermInputsOf<T>& in) {
-  using G = ref::GlslFloat;
-  constexpr size_t n = T::kLanes;
-  ref::Vec3<G> v[n];
-  const auto vec = [&](auto of) {
-    for (size_t j = 0; j < n; ++j) v[j] = of(j);
-    return gatherVec3<T>(v);
+  // The float `member` of `field` (a vec4 of BrdfSample) in each lane.
+  const auto scalar = [&](glm::vec4 BrdfSample::*field, int member) {
+    return lanes_of::fromFloat<T>([&](size_t j) { return &(s[j]->*field)[member]; });
   };
-  const auto scalar = [&](auto of) { return lanes_of::gather<T>(of); };
+  const auto vec = [&](glm::vec4 BrdfSample::*field) {
+    return ref::Vec3<T>{scalar(field, 0), scalar(field, 1), scalar(field, 2)};
+  };
   in.sample = s[0];
-  in.N = vec([&](size_t j) { return vec3Of<G>(s[j]->N); });
-  in.V = vec([&](size_t j) { return vec3Of<G>(s[j]->V); });
-  in.L = vec([&](size_t j) { return vec3Of<G>(s[j]->L); });
-  in.P = vec([&](size_t j) { return vec3Of<G>(s[j]->P); });
-  ref::MatProps<G> m[n];
-  ref::PointLight<G> l[n];
-  for (size_t j = 0; j < n; ++j) {
-    m[j] = materialOf<G>(*s[j]);
-    l[j] = lightOf<G>(*s[j]);
-  }
-  in.mat.metalness = scalar([&](size_t j) { return m[j].metalness; });
-  in.mat.ambient_occlusion = scalar([&](size_t j) { return m[j].ambient_occlusion; });
-  in.mat.opacity = scalar([&](size_t j) { return m[j].opacity; });
-  in.mat.roughness = scalar([&](size_t j) { return m[j].roughness; });
-  in.mat.emissive = vec([&](size_t j) { return m[j].emissive; });
-  in.mat.color = vec([&](size_t j) { return m[j].color; });
-  in.light.position = vec([&](size_t j) { return l[j].position; });
-  in.light.color = vec([&](size_t j) { return l[j].color; });
-  in.light.intensity = scalar([&](size_t j) { return l[j].intensity; });
-  in.light.range = scalar([&](size_t j) { return l[j].range; });
+  in.N = vec(&BrdfSample::N);
+  in.V = vec(&BrdfSample::V);
+  in.L = vec(&BrdfSample::L);
+  in.P = vec(&BrdfSample::P);
+  in.mat.metalness = scalar(&BrdfSample::material, 0);
+  in.mat.ambient_occlusion = scalar(&BrdfSample::material, 1);
+  in.mat.opacity = scalar(&BrdfSample::material, 2);
+  in.mat.roughness = scalar(&BrdfSample::color_roughness, 3);
+  in.mat.emissive = ref::splat(T(0.0));
+  in.mat.color = vec(&BrdfSample::color_roughness);
+  in.light.position = vec(&BrdfSample::light_position_range);
+  in.light.color = vec(&BrdfSample::light_color_intensity);
+  in.light.intensity = scalar(&BrdfSample::light_color_intensity, 3);
+  in.light.range = scalar(&BrdfSample::light_position_range, 3);
 }
 
 // The GPU's intermediates from records record[j] (their rows' slots), on the exact N, V, L; H
@@ -127,10 +115,8 @@ void sampleInputsOf(const BrdfSample* const* s, TermInputsOf<T>& in) {
 template <class T>
 GpuIntermediatesOf<T> gpuIntermediatesOf(const glm::vec4* const* record, IntermediateSlots slots,
                                          const TermInputsOf<T>& in, const ref::Vec3<T>& exact_H) {
-  using G = ref::GlslFloat;
   const auto value = [&](int first, int k) {
-    return lanes_of::gather<T>(
-        [&](size_t j) { return G(double(record[j][first + k / 4][k % 4])); });
+    return lanes_of::fromFloat<T>([&](size_t j) { return &record[j][first + k / 4][k % 4]; });
   };
   const auto vec = [&](int first, int k) {
     return ref::Vec3<T>{value(first, k), value(first, k + 1), value(first, k + 2)};

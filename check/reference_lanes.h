@@ -46,8 +46,8 @@ void referenceBlockInLanes(const BrdfSample* const* s, const glm::vec4* const* r
       L own[16], r[16];
       if (term.reads_own_values)
         for (size_t k = 0; k < components; ++k)
-          own[k] = lanes_of::gather<L>([&](size_t j) {
-            return G(double(lane_record[j][layout.first_slot[t] + static_cast<int>(k / 4)][k % 4]));
+          own[k] = lanes_of::fromFloat<L>([&](size_t j) {
+            return &lane_record[j][layout.first_slot[t] + static_cast<int>(k / 4)][k % 4];
           });
       rowReference<L>(term.name)(in, own, r);
       for (size_t k = 0; k < components; ++k) {

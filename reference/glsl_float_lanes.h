@@ -44,6 +44,21 @@ struct GlslFloatLanes {
     r.bias = xsimd::select(systematic < b, systematic, b);  // std::min(b, systematic)
     return r;
   }
+  // An input that is a float, lane j's at p[j]: GlslFloat(double(*p[j])) in every lane (its bias
+  // is its bound).
+  static GlslFloatLanes fromFloats(const float* const* p) {
+    alignas(64) double v[kLanes], b[kLanes];
+    for (size_t j = 0; j < kLanes; ++j) {
+      const GlslFloat g(static_cast<double>(*p[j]));
+      v[j] = g.value;
+      b[j] = g.bound;
+    }
+    GlslFloatLanes r;
+    r.value = Batch::load_aligned(v);
+    r.bound = Batch::load_aligned(b);
+    r.bias = r.bound;
+    return r;
+  }
   // Lane by lane, to and from GlslFloat.
   static GlslFloatLanes fromLanes(const GlslFloat* g) {
     alignas(64) double v[kLanes], b[kLanes], s[kLanes];
@@ -182,10 +197,20 @@ PBRCHECK_HOT Lanes<A> operator/(const Lanes<A>& a, const Lanes<A>& b) {
   const B denom = xsimd::abs(b.value) - b.bound;
   const auto bounded = denom > B(0.0);  // otherwise the divisor may be zero: no bound
   const B abs_q = xsimd::abs(q);
-  const B prop = (a.bound + scaleBound(abs_q, b.bound)) / denom;
+  // q e for the divisor's errors e, plainly where every operand is finite in every lane (as in
+  // the product above: the same bits once + own is added).
+  B q_bound, q_bias;
+  if (xsimd::all(xsimd::abs(abs_q + b.bound + b.bias) < B(INFINITY))) {
+    q_bound = abs_q * b.bound;
+    q_bias = abs_q * b.bias;
+  } else {
+    q_bound = scaleBound(abs_q, b.bound);
+    q_bias = scaleBound(abs_q, b.bias);
+  }
+  const B prop = (a.bound + q_bound) / denom;
   const B own = lanes::ulps(B(2.5), abs_q + prop);
-  const B second = (scaleBound(abs_q, b.bound) + a.bound) * b.bound / (denom * denom);
-  const B bias = (a.bias + scaleBound(abs_q, b.bias)) / denom + second;
+  const B second = (q_bound + a.bound) * b.bound / (denom * denom);
+  const B bias = (a.bias + q_bias) / denom + second;
   const Lanes<A> r = Lanes<A>::withBound(q, prop + own, bias + own);
   return Lanes<A>::withBound(q, xsimd::select(bounded, r.bound, B(INFINITY)),
                              xsimd::select(bounded, r.bias, B(INFINITY)));

@@ -175,7 +175,7 @@ PBRCHECK_HOT Lanes<A> operator*(const Lanes<A>& a, const Lanes<A>& b) {
   // product, which the sums below (each ending in + kFltMin) do not keep: the same bits. A sum that
   // is finite has finite terms (an infinite or NaN term makes it inf or NaN).
   const B operands = (abs_a + abs_b) + (a.bound + b.bound) + (a.bias + b.bias);
-  if (xsimd::all(xsimd::abs(operands) < B(INFINITY))) {
+  if (xsimd::all(lanes::isFinite(operands))) {
     const B both = a.bound * b.bound;
     prop = abs_a * b.bound + abs_b * a.bound + both;
     bias = abs_a * b.bias + abs_b * a.bias + both;
@@ -200,7 +200,7 @@ PBRCHECK_HOT Lanes<A> operator/(const Lanes<A>& a, const Lanes<A>& b) {
   // q e for the divisor's errors e, plainly where every operand is finite in every lane (as in
   // the product above: the same bits once + own is added).
   B q_bound, q_bias;
-  if (xsimd::all(xsimd::abs(abs_q + b.bound + b.bias) < B(INFINITY))) {
+  if (xsimd::all(lanes::isFinite(abs_q + b.bound + b.bias))) {
     q_bound = abs_q * b.bound;
     q_bias = abs_q * b.bias;
   } else {

@@ -138,6 +138,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_link_libraries(pbrcheck_reference_lanes PRIVATE glm::glm Boost::headers TBB::tbb)
   target_compile_options(pbrcheck_reference_lanes PRIVATE ${PBRCHECK_WARNINGS} -ffp-contract=off
                          -mno-fma)
+  # GCC's inliner stops at its default size limits inside a term's forms (glm's vec3 operators,
+  # normalize, anyForm's lambdas stay calls that pass three batches per component through memory):
+  # limits raised for these two files only (bench_brdf_terms: avx512 1.39 -> 1.57 M configurations/s
+  # on 2 threads); inlining changes no operation, so every lane keeps its bits (reference_digest_test).
+  target_compile_options(
+    pbrcheck_reference_lanes PRIVATE
+    "$<$<CXX_COMPILER_ID:GNU>:SHELL:--param max-inline-insns-single=10000;SHELL:--param max-inline-insns-auto=1000;SHELL:--param early-inlining-insns=1000;SHELL:--param inline-unit-growth=1000;SHELL:--param large-function-growth=10000;SHELL:--param large-stack-frame-growth=10000>")
   set_source_files_properties(check/reference_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
   set_source_files_properties(
     check/reference_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS

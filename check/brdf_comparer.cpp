@@ -174,7 +174,7 @@ void rowOfBlock(const ExactBlock& b, size_t t, const BrdfTermLayout& layout,
                 const BlockValueLayout& where, const ReferenceReuse& cache, RowValues& row) {
   const BrdfTerm& term = *layout.terms[t];
   const size_t components = term.components.size();
-  row.n = 0;
+  row.clear();
   for (int j = 0; j < b.n; ++j) {
     if (!b.regular[j]) continue;
     const int64_t i = b.first + j;

@@ -10,13 +10,26 @@
 #include <xsimd/xsimd.hpp>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <climits>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "check/value_measures.h"
 
 namespace pbrcheck::check::detail {
+
+// The bools of 8 lanes from their mask's bits: byte j of kLaneBytes[m] is bit j of m (little
+// endian: byte 0 first in memory).
+inline constexpr auto kLaneBytes = [] {
+  std::array<uint64_t, 256> t{};
+  for (uint64_t m = 0; m < 256; ++m)
+    for (int j = 0; j < 8; ++j) t[m] |= ((m >> j) & 1) << (8 * j);
+  return t;
+}();
+static_assert(std::endian::native == std::endian::little);
 
 template <class Arch>
 struct MeasureLanes {
@@ -161,11 +174,8 @@ struct MeasureLanes {
 
     M exact;
     storeBins(bin(relative, kRelativeErrorBins, exact), out.bin + u);
-    const uint64_t finite_lanes = bits(finite), kept_lanes = bits(kept);
-    for (int j = 0; j < kLanes; ++j) {
-      out.finite[u + j] = (finite_lanes >> j) & 1;
-      out.kept[u + j] = (kept_lanes >> j) & 1;
-    }
+    std::memcpy(out.finite + u, &kLaneBytes[bits(finite)], kLanes);
+    std::memcpy(out.kept + u, &kLaneBytes[bits(kept)], kLanes);
     for (uint64_t near_edge = bits(exact); near_edge != 0; near_edge &= near_edge - 1) {
       const auto j = static_cast<size_t>(__builtin_ctzll(near_edge));
       out.bin[u + j] = static_cast<int32_t>(errorBin(out.relative[u + j], kRelativeErrorBins));

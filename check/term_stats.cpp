@@ -99,8 +99,7 @@ void TermAccumulator::add(const RowValues& values) {
             s_.worst_relative, measures);
   keepWorst(values, measures.absolute, largest[S::kAbsolute], &WorstValue::absolute,
             s_.worst_absolute, measures);
-  addRowToProfile(s_.by_roughness, values.roughness_bin, values.n, measures);
-  addRowToProfile(s_.by_NoV, values.NoV_bin, values.n, measures);
+  addRowToProfiles(values, measures);
 }
 
 // What add() of each value in turn does, each statistic in its own loop over the values, in
@@ -114,9 +113,9 @@ void TermAccumulator::addToBias(int n, const RowMeasures& m) {
 }
 
 void TermAccumulator::addToCounts(const RowValues& in, const RowMeasures& m) {
-  for (int v = 0; v < in.n; ++v) {
-    samples_ += in.sample[v] != last_sample_ ? 1 : 0;
-    last_sample_ = in.sample[v];
+  for (int r = 0; r < in.runs; ++r) {  // a run's values share its sample
+    samples_ += in.run[r].sample != last_sample_ ? 1 : 0;
+    last_sample_ = in.run[r].sample;
   }
   using S = RowSummary;
   const S& sum = m.summary;
@@ -154,30 +153,32 @@ void TermAccumulator::keepWorst(const RowValues& in, const double* error, double
   }
   if (at < 0) return;
   const auto u = static_cast<size_t>(at);
-  worst = WorstValue{in.sample[u], in.component[u], in.gpu[u],     in.value[u],
-                     in.bound[u],  m.ratio[u],      m.relative[u], m.absolute[u]};
+  worst = WorstValue{in.sampleOf(at), in.componentOf(at), in.gpu[u],     in.value[u],
+                     in.bound[u],     m.ratio[u],         m.relative[u], m.absolute[u]};
 }
 
-// A run of values in one bin (a configuration's components) updates it once: their measures are
-// never NaN, so the maximum of the run's maxima is the one of each value in turn.
-void TermAccumulator::addRowToProfile(ErrorProfile& p, const int8_t* bins, int n,
-                                      const RowMeasures& m) {
-  for (int v = 0; v < n;) {
-    const int8_t bin = bins[v];
+// A run's values (a configuration's components) share both profiles' bins: each run updates each
+// profile once, with the largest of its values' measures (never NaN, so the maximum of a run's
+// maxima is the one of each value in turn).
+void TermAccumulator::addRowToProfiles(const RowValues& in, const RowMeasures& m) {
+  for (int r = 0; r < in.runs; ++r) {
+    const RowValues::Run& run = in.run[r];
+    const int end = in.runEnd(r);
+    if (run.roughness_bin < 0 && run.NoV_bin < 0) continue;
     double ratio = 0.0, relative = 0.0;
-    int end = v;
-    for (; end < n && bins[end] == bin; ++end) {
-      ratio = std::max(ratio, m.ratio[end]);
-      relative = std::max(relative, m.relative[end]);
+    for (int v = run.first; v < end; ++v) {
+      ratio = std::max(ratio, m.ratio[v]);
+      relative = std::max(relative, m.relative[v]);
     }
-    if (bin >= 0) {
-      initProfile(p);
+    for (const auto& [p, bin] :
+         {std::pair{&s_.by_roughness, run.roughness_bin}, std::pair{&s_.by_NoV, run.NoV_bin}}) {
+      if (bin < 0) continue;
+      initProfile(*p);
       const auto b = static_cast<size_t>(bin);
-      p.max_ratio[b] = std::max(p.max_ratio[b], ratio);
-      p.max_relative[b] = std::max(p.max_relative[b], relative);
-      p.values[b] += end - v;
+      p->max_ratio[b] = std::max(p->max_ratio[b], ratio);
+      p->max_relative[b] = std::max(p->max_relative[b], relative);
+      p->values[b] += end - run.first;
     }
-    v = end;
   }
 }
 

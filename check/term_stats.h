@@ -125,7 +125,7 @@ class TermAccumulator {
   void addToCounts(const RowValues& in, const RowMeasures& m);
   static void keepWorst(const RowValues& in, const double* error, double largest_error,
                         double WorstValue::*measure, WorstValue& worst, const RowMeasures& m);
-  static void addRowToProfile(ErrorProfile& p, const int8_t* bins, int n, const RowMeasures& m);
+  void addRowToProfiles(const RowValues& in, const RowMeasures& m);
   // What add() does with a value's measures (check/value_measures.h) but its bias statistic's.
   void accumulateError(int64_t sample, int component, double gpu, double value, double bound,
                        const ValueMeasure& m, int roughness_bin, int NoV_bin);

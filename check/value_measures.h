@@ -50,23 +50,32 @@ struct ValueMeasure {
 // `bound` NaN (no bound known) is taken as infinite.
 ValueMeasure measureValue(float gpu, const ref::GlslFloat& ref, bool with_bias);
 
-// One row's values for a block of configurations, in the order the accumulator takes them.
+// One row's values for a block of configurations, in the order the accumulator takes them: in runs,
+// each the consecutive components of one configuration (one push), which share its sample index
+// and error profile bins.
 inline constexpr int kMaxRowValues = 128;
 struct RowValues {
+  struct Run {
+    int64_t sample;
+    int32_t first;                  // its first value
+    int32_t component;              // the first value's component (the others follow it)
+    int8_t roughness_bin, NoV_bin;  // the error profiles' (-1: none)
+  };
   int n = 0;
   alignas(64) double gpu[kMaxRowValues];
   alignas(64) double value[kMaxRowValues];
   alignas(64) double bound[kMaxRowValues];  // NaN made infinite
   alignas(64) double bias[kMaxRowValues];
-  int64_t sample[kMaxRowValues];
-  int32_t component[kMaxRowValues];
-  int8_t roughness_bin[kMaxRowValues], NoV_bin[kMaxRowValues];  // the error profiles' (-1: none)
+  int runs = 0;
+  Run run[kMaxRowValues];
 
+  void clear() { n = runs = 0; }
   // The components of configuration i: gpu[k] against ref[k], k < components.
   template <class Gpu>
   void push(int64_t i, int components, const Gpu& gpu_of, const ref::GlslFloat* ref,
             int8_t roughness, int8_t NoV) {
-    const auto first = static_cast<size_t>(n);  // n once: component[] may alias it
+    if (components <= 0) return;
+    const auto first = static_cast<size_t>(n);
     for (int k = 0; k < components; ++k) {
       const size_t v = first + static_cast<size_t>(k);
       const ref::GlslFloat& r = ref[k];
@@ -74,13 +83,28 @@ struct RowValues {
       value[v] = r.value;
       bound[v] = std::isnan(r.bound) ? INFINITY : r.bound;
       bias[v] = r.bias;
-      sample[v] = i;
-      component[v] = k;
-      roughness_bin[v] = roughness;
-      NoV_bin[v] = NoV;
     }
+    run[runs++] = Run{i, static_cast<int32_t>(first), 0, roughness, NoV};
     n = static_cast<int>(first) + components;
   }
+  // The run that value v is in, and its sample and component.
+  const Run& runOf(int v) const {
+    int lo = 0, hi = runs - 1;  // the last run whose first value is at or before v
+    while (lo < hi) {
+      const int mid = (lo + hi + 1) / 2;
+      if (run[mid].first <= v)
+        lo = mid;
+      else
+        hi = mid - 1;
+    }
+    return run[lo];
+  }
+  int64_t sampleOf(int v) const { return runOf(v).sample; }
+  int componentOf(int v) const {
+    const Run& r = runOf(v);
+    return r.component + (v - r.first);
+  }
+  int runEnd(int r) const { return r + 1 < runs ? run[r + 1].first : n; }
 };
 
 // What a row's values add to the accumulator's counts and maxima, which no order changes (every

@@ -105,11 +105,10 @@ RowValues rowOfEveryCase(int n, uint32_t seed) {
         break;
     }
     const GlslFloat r = refOf(value, bound, bias);
-    const int n_before = row.n;
     row.push(
         v / 3, 1, [g](int) { return g; }, &r, static_cast<int8_t>(v % 7 - 1),
         static_cast<int8_t>((v / 3) % 20));
-    row.component[n_before] = v % 3;
+    row.run[row.runs - 1].component = v % 3;
   }
   return row;
 }
@@ -181,8 +180,9 @@ std::string statisticsOf(const RowValues& row, bool at_once, bool bias, bool out
     for (int v = 0; v < row.n; ++v) {
       // profileBin's inverse: the bin's centre.
       const auto centre = [](int8_t b) { return b < 0 ? NAN : (b + 0.5) / ErrorProfile::kBins; };
-      acc.setProfileContext(centre(row.roughness_bin[v]), centre(row.NoV_bin[v]));
-      acc.add(row.sample[v], row.component[v], static_cast<float>(row.gpu[v]),
+      const RowValues::Run& run = row.runOf(v);
+      acc.setProfileContext(centre(run.roughness_bin), centre(run.NoV_bin));
+      acc.add(row.sampleOf(v), row.componentOf(v), static_cast<float>(row.gpu[v]),
               refOf(row.value[v], row.bound[v], row.bias[v]));
     }
   }

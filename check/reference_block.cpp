@@ -89,9 +89,7 @@ void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, 
                     const BrdfTermLayout& layout, const ref::BrdfModel& model,
                     const BlockNeeds& needs, const BlockValueLayout& where, G* values) {
   if (const detail::ReferenceBlockFn lanes = lanesOf(referenceIsa())) {
-    std::bitset<kMaxBlockRows> rows;
-    for (int j = 0; j < n; ++j) rows |= needs[static_cast<size_t>(j)];
-    if (rows.any()) lanes(s, record, n, layout, model, rows, where, values);
+    lanes(s, record, n, layout, model, needs, where, values);
     return;
   }
   for (int j = 0; j < n; ++j) {

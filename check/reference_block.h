@@ -19,7 +19,7 @@
 
 namespace pbrcheck::check {
 
-inline constexpr int kReferenceBlock = 8;  // configurations per block
+inline constexpr int kReferenceBlock = 64;  // configurations per block
 
 // Where each row's values lie among one configuration's: row t's components from first[t].
 struct BlockValueLayout {
@@ -35,7 +35,8 @@ using BlockNeeds = std::array<std::bitset<kMaxBlockRows>, kReferenceBlock>;
 
 // The reference values of the rows each configuration s[j] (with its GPU record record[j], j < n
 // <= kReferenceBlock) needs, into values[j * per_configuration + first[t] + k]. In lanes, a row
-// any configuration needs is evaluated for all of them; one at a time, only where needed.
+// any configuration of a pass needs is evaluated for all of its lanes; one at a time, only where
+// needed.
 void referenceBlock(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                     const BrdfTermLayout& layout, const ref::BrdfModel& model,
                     const BlockNeeds& needs, const BlockValueLayout& where, ref::GlslFloat* values);
@@ -53,16 +54,15 @@ ReferenceIsa setReferenceIsa(ReferenceIsa isa);  // an unavailable one gives kSc
 namespace detail {
 // The lanes' implementations (check/reference_lanes_*.cpp), where built.
 using ReferenceBlockFn = void (*)(const BrdfSample* const*, const glm::vec4* const*, int,
-                                  const BrdfTermLayout&, const ref::BrdfModel&,
-                                  const std::bitset<kMaxBlockRows>&, const BlockValueLayout&,
-                                  ref::GlslFloat*);
+                                  const BrdfTermLayout&, const ref::BrdfModel&, const BlockNeeds&,
+                                  const BlockValueLayout&, ref::GlslFloat*);
 void referenceBlockAvx2(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                         const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                        const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
+                        const BlockNeeds& needs, const BlockValueLayout& where,
                         ref::GlslFloat* values);
 void referenceBlockAvx512(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                           const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                          const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
+                          const BlockNeeds& needs, const BlockValueLayout& where,
                           ref::GlslFloat* values);
 }  // namespace detail
 

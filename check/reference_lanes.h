@@ -21,7 +21,7 @@ namespace pbrcheck::check::detail {
 template <class Arch>
 void referenceBlockInLanes(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                            const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                           const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
+                           const BlockNeeds& needs, const BlockValueLayout& where,
                            ref::GlslFloat* values) {
   using G = ref::GlslFloat;
   using L = ref::GlslFloatLanes<Arch>;
@@ -29,6 +29,10 @@ void referenceBlockInLanes(const BrdfSample* const* s, const glm::vec4* const* r
   static_assert(kReferenceBlock % kLanes == 0);
   for (int pass = 0; pass * kLanes < n; ++pass) {
     const int first = pass * kLanes, count = std::min(kLanes, n - first);
+    // The rows any configuration of the pass needs, evaluated in every lane.
+    std::bitset<kMaxBlockRows> rows;
+    for (int j = first; j < first + count; ++j) rows |= needs[static_cast<size_t>(j)];
+    if (rows.none()) continue;
     // A short pass repeats its last configuration in the lanes it does not fill.
     const BrdfSample* lane_sample[kLanes];
     const glm::vec4* lane_record[kLanes];

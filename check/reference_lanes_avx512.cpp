@@ -7,9 +7,9 @@ namespace pbrcheck::check::detail {
 
 void referenceBlockAvx512(const BrdfSample* const* s, const glm::vec4* const* record, int n,
                           const BrdfTermLayout& layout, const ref::BrdfModel& model,
-                          const std::bitset<kMaxBlockRows>& rows, const BlockValueLayout& where,
+                          const BlockNeeds& needs, const BlockValueLayout& where,
                           ref::GlslFloat* values) {
-  referenceBlockInLanes<xsimd::avx512f>(s, record, n, layout, model, rows, where, values);
+  referenceBlockInLanes<xsimd::avx512f>(s, record, n, layout, model, needs, where, values);
 }
 
 int measureRowAvx512(const RowValues& in, bool with_bias, RowMeasures& out) {

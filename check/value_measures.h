@@ -53,7 +53,7 @@ ValueMeasure measureValue(float gpu, const ref::GlslFloat& ref, bool with_bias);
 // One row's values for a block of configurations, in the order the accumulator takes them: in runs,
 // each the consecutive components of one configuration (one push), which share its sample index
 // and error profile bins.
-inline constexpr int kMaxRowValues = 128;
+inline constexpr int kMaxRowValues = 1024;
 struct RowValues {
   struct Run {
     int64_t sample;

@@ -89,7 +89,6 @@ struct GlslFloat {
 
   // One configuration (GlslFloatLanes, glsl_float_lanes.h, holds several).
   static constexpr size_t kLanes = 1;
-  static GlslFloat fromLanes(const GlslFloat* g) { return g[0]; }
 
   GlslFloat() = default;
   // A constant of the shader or an input: its only error is its own rounding to float, the same

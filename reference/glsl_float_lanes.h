@@ -59,20 +59,7 @@ struct GlslFloatLanes {
     r.bias = r.bound;
     return r;
   }
-  // Lane by lane, to and from GlslFloat.
-  static GlslFloatLanes fromLanes(const GlslFloat* g) {
-    alignas(64) double v[kLanes], b[kLanes], s[kLanes];
-    for (size_t j = 0; j < kLanes; ++j) {
-      v[j] = g[j].value;
-      b[j] = g[j].bound;
-      s[j] = g[j].bias;
-    }
-    GlslFloatLanes r;
-    r.value = Batch::load_aligned(v);
-    r.bound = Batch::load_aligned(b);
-    r.bias = Batch::load_aligned(s);
-    return r;
-  }
+  // Lane by lane, to GlslFloat.
   void toLanes(GlslFloat* g) const {
     alignas(64) double v[kLanes], b[kLanes], s[kLanes];
     value.store_aligned(v);
